@@ -1,0 +1,119 @@
+// The `throng` program: one executable, one subcommand per job. This file
+// owns the command line; the subcommands live in their own files.
+#include "commands.hpp"
+#include "throng_version.hpp"
+
+#include "throng/core/error.hpp"
+#include "throng/core/log.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <new>
+
+namespace {
+
+using namespace throng;
+
+void add_model_options(CLI::App& cmd, mesh::ImportOptions& import) {
+  cmd.add_option_function<std::string>(
+         "--up", [&import](const std::string& axis) { import.up = mesh::parse_up_axis(axis); },
+         "Up axis of the model: y (glTF, most OBJ exporters) or z")
+      ->check(CLI::IsMember({"y", "z", "Y", "Z"}))
+      ->default_str("y");
+  cmd.add_option("--scale", import.scale, "Model units to metres (0.01 for centimetres)")
+      ->check(CLI::PositiveNumber)
+      ->default_str("1");
+  cmd.add_option("--ignore-object", import.ignore_objects, "Leave out objects whose name matches (shell pattern)");
+  cmd.add_option("--ignore-material", import.ignore_materials,
+                 "Leave out objects whose material name matches (shell pattern)");
+}
+
+// A subcommand that a later version fills: it takes any arguments and says so.
+CLI::App* add_pending(CLI::App& app, const std::string& name, const std::string& description,
+                      std::vector<std::string>& ignored) {
+  CLI::App* cmd = app.add_subcommand(name, description + " [not available yet in this version]");
+  cmd->add_option("args", ignored, "Arguments of the future subcommand")->allow_extra_args();
+  cmd->allow_extras();
+  cmd->fallthrough(false);
+  return cmd;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"Throng: crowd simulation from 3D models.\n"
+               "Bakes a model into a navigation mesh, moves crowds through it collision-free, and\n"
+               "renders what happened off-screen.",
+               "throng"};
+  app.set_version_flag("--version", THRONG_VERSION, "Print the version and exit");
+  app.require_subcommand(1);
+  app.fallthrough();
+  bool verbose = false, quiet = false;
+  app.add_flag("-v,--verbose", verbose, "Print more about what happens");
+  app.add_flag("-q,--quiet", quiet, "Print only errors; no progress bars");
+
+  app::InspectOptions inspect;
+  CLI::App* inspect_cmd = app.add_subcommand("inspect", "Describe a model (and, later, a .navmesh); draw it top-down");
+  inspect_cmd->add_option("file", inspect.input, "Model file (OBJ, glTF/GLB, PLY, FBX, STL, DAE, ...)")->required();
+  add_model_options(*inspect_cmd, inspect.import);
+  inspect_cmd->add_option("--png", inspect.png, "Write a top-down picture coloured by height to this PNG");
+  inspect_cmd->add_option("--size", inspect.png_size, "Longest side of the picture in pixels")
+      ->check(CLI::Range(16, 16384))
+      ->default_val(1600);
+  inspect_cmd->add_flag("--json", inspect.json, "Print the description as JSON on stdout");
+
+  std::vector<std::string> ignored;
+  add_pending(app, "bake", "Bake a model into a .navmesh: floor slicing, CDT, bottlenecks, convex cells, roadmap", ignored);
+  add_pending(app, "path", "Plan a path on a .navmesh between two points", ignored);
+  add_pending(app, "run", "Run a scene: move its crowd and write trajectories and a summary", ignored);
+  add_pending(app, "render", "Render a finished run to PNG frames or a video", ignored);
+  add_pending(app, "bench", "Time whole scenarios and the bake", ignored);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::string what = e.what();
+    const auto rest = app.remaining();
+    if (app.get_subcommands().empty() && !rest.empty() && !rest.front().starts_with("-"))
+      what = "unknown subcommand '" + rest.front() + "'";
+    std::cerr << "error: " << what << " (see 'throng --help')\n";
+    return app::exit_bad_usage;
+  }
+  if (quiet && verbose) {
+    std::cerr << "error: --quiet and --verbose exclude each other\n";
+    return app::exit_bad_usage;
+  }
+  log::set_level(quiet ? log::Level::error : verbose ? log::Level::debug : log::Level::info);
+
+  if (inspect_cmd->parsed()) return app::run_inspect(inspect);
+  for (CLI::App* sub : app.get_subcommands()) return app::run_pending(sub->get_name());
+  return app::exit_bad_usage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Every failure ends as one "error:" line and an exit code, never as an
+  // uncaught exception.
+  try {
+    return run(argc, argv);
+  } catch (const throng::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return throng::app::exit_bad_input;
+  } catch (const throng::app::NotAvailable& e) {
+    std::cerr << "error: 'throng " << e.command << "' is not available yet in this version; it arrives with "
+              << e.what << '\n';
+    return throng::app::exit_not_available;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory\n";
+    return throng::app::exit_internal_error;
+  } catch (const std::exception& e) {
+    std::cerr << "error: internal error: " << e.what() << '\n';
+    return throng::app::exit_internal_error;
+  } catch (...) {
+    std::cerr << "error: internal error\n";
+    return throng::app::exit_internal_error;
+  }
+}

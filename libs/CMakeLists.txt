@@ -1,0 +1,5 @@
+# Libraries in dependency order: each may use only those listed above it.
+add_subdirectory(core)
+add_subdirectory(mesh)
+add_subdirectory(crowd)
+add_subdirectory(render)

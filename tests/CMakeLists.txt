@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# throng_add_test(NAME LABEL SOURCES... LIBS ...): one GoogleTest executable,
+# each TEST registered with CTest under the given label.
+function(throng_add_test name label)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    THRONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    THRONG_EXTERNAL_ASSETS="${THRONG_EXTERNAL_ASSETS}"
+    THRONG_GENERATED_ASSETS="${THRONG_GENERATED_ASSETS}")
+  throng_set_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+throng_add_test(core_tests unit
+  SOURCES core/rng_test.cpp core/predicates_test.cpp core/geometry_test.cpp core/hash_test.cpp
+  LIBS throng::core)
+throng_add_test(mesh_tests unit
+  SOURCES mesh/load_model_test.cpp mesh/model_files.cpp
+  LIBS throng::mesh)
+throng_add_test(crowd_tests unit
+  SOURCES crowd/agent_state_test.cpp
+  LIBS throng::crowd)
+throng_add_test(render_tests unit
+  SOURCES render/top_down_test.cpp render/png_test.cpp
+  LIBS throng::render)
+
+throng_add_test(e2e_tests e2e
+  SOURCES e2e/cli_test.cpp e2e/assets_test.cpp e2e/run_program.cpp mesh/model_files.cpp
+  LIBS throng::render nlohmann_json::nlohmann_json)
+add_dependencies(e2e_tests throng throng-assetgen throng-assets)
+target_compile_definitions(e2e_tests PRIVATE
+  THRONG_EXE="$<TARGET_FILE:throng>" THRONG_ASSETGEN_EXE="$<TARGET_FILE:throng-assetgen>")
+target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh)
+
+# A consumer project built against an installed Throng: the package config works.
+add_test(NAME package.find_package_throng
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
+set_tests_properties(package.find_package_throng PROPERTIES LABELS package TIMEOUT 300)

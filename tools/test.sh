@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Sets up the machine, builds Throng with warnings as errors, and runs every
+# test; then runs the unit tests again under AddressSanitizer and
+# UndefinedBehaviorSanitizer. Exits non-zero when anything fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+bash tools/setup.sh
+export MESA_SHADER_CACHE_DISABLE=1
+
+cmake --preset ci
+cmake --build --preset ci
+ctest --preset ci -j 2
+
+cmake --preset asan
+cmake --build --preset asan --target core_tests mesh_tests crowd_tests render_tests
+ctest --preset asan -L unit -j 2
