@@ -42,3 +42,38 @@ add_test(NAME package.find_package_throng
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.find_package_throng PROPERTIES LABELS package TIMEOUT 300)
+
+# The bake's stages, each tested on its own: every test target compiles just
+# the stage sources it needs, so a stage can be worked on in isolation.
+set(NAVMESH_SRC ${PROJECT_SOURCE_DIR}/libs/navmesh/src)
+set(NAVMESH_COMMON ${NAVMESH_SRC}/bake_params.cpp ${NAVMESH_SRC}/bake_context.cpp)
+function(throng_add_navmesh_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;STAGES;LIBS" ${ARGN})
+  set(stage_sources ${NAVMESH_COMMON})
+  foreach(stage ${ARG_STAGES})
+    list(APPEND stage_sources ${NAVMESH_SRC}/${stage}.cpp)
+  endforeach()
+  throng_add_test(${name} unit SOURCES ${ARG_SOURCES} ${stage_sources} LIBS throng::core throng::mesh ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libs/navmesh/include ${NAVMESH_SRC}
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/navmesh)
+endfunction()
+
+throng_add_navmesh_test(navmesh_slice_tests
+  SOURCES navmesh/slice_test.cpp mesh/model_files.cpp
+  STAGES slice
+  LIBS embree TBB::tbb)
+target_include_directories(navmesh_slice_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh)
+target_compile_definitions(navmesh_slice_tests PRIVATE THRONG_ASSET_BUILDING="${PROJECT_SOURCE_DIR}/assets/building.glb")
+throng_add_navmesh_test(navmesh_cdt_tests
+  SOURCES navmesh/navigable_area_test.cpp navmesh/refine_bottlenecks_test.cpp
+  STAGES navigable_area refine_bottlenecks
+  LIBS CGAL::CGAL)
+throng_add_navmesh_test(navmesh_cells_tests
+  SOURCES navmesh/cells_test.cpp
+  STAGES merge_cells)
+throng_add_navmesh_test(navmesh_tree_tests
+  SOURCES navmesh/topology_test.cpp navmesh/abstraction_test.cpp navmesh/roadmap_test.cpp
+  STAGES topology abstraction roadmap)
+throng_add_navmesh_test(navmesh_file_tests
+  SOURCES navmesh/navmesh_file_test.cpp
+  STAGES navmesh_file)
