@@ -1,3 +1,3 @@
 #include <gtest/gtest.h>
 
-TEST(Placeholder, ReplacedByTheStageTests) { GTEST_SKIP() << "stage not written yet"; }
+TEST(Placeholder_refine_bottlenecks, ReplacedByTheStageTests) { GTEST_SKIP() << "stage not written yet"; }
