@@ -20,6 +20,8 @@ void check(const BakeParams& p) {
   require(p.max_slope_deg >= 0 && p.max_slope_deg <= 89, "max_slope_deg", "within 0..89 degrees", p.max_slope_deg);
   require(p.cell_size > 0, "cell_size", "> 0 m", p.cell_size);
   require(p.min_region_area >= 0, "min_region_area", ">= 0 m2", p.min_region_area);
+  require(p.min_region_fraction >= 0 && p.min_region_fraction <= 1, "min_region_fraction", "within 0..1",
+          p.min_region_fraction);
   require(p.collinear_angle_deg >= 0 && p.collinear_angle_deg < 90, "collinear_angle_deg", "within 0..90 degrees",
           p.collinear_angle_deg);
   require(p.collinear_distance >= 0, "collinear_distance", ">= 0 m", p.collinear_distance);

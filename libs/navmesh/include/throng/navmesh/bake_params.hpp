@@ -17,7 +17,9 @@ struct BakeParams {
   double cell_size = 0.5;      // [m] [Limit: > 0] spacing of the vertical ray grid
   // Navigable area.
   std::vector<Vec3> seeds;         // [m] flood seeds; empty: every large enough region
-  double min_region_area = 20.0;   // [m²] [Limit: >= 0] automatic seeds skip smaller regions
+  double min_region_area = 20.0;   // [m²] [Limit: >= 0] automatic seeds skip smaller regions ...
+  double min_region_fraction = 0.05;  // [Limit: 0..1] ... and regions smaller than this share of the largest
+                                      // (roofs, closed rooms and building interiors are not walked into)
   double collinear_angle_deg = 0.5;  // [deg] [Limit: >= 0] merge consecutive segments turning less
   double collinear_distance = 0.01;  // [m] [Limit: >= 0] ... and whose middle point is this close to the chord
   // Roadmap (L&D §3.3).
