@@ -32,6 +32,7 @@ find_package(embree 3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
 find_package(OSMesa REQUIRED)
 
 # Generated models (stadium, city) are large: they are built, not committed.

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace throng::app {
 
@@ -19,19 +20,39 @@ enum ExitCode : int {
   exit_internal_error = 4,
 };
 
+// Thrown for a command-line value that parses but makes no sense (exit 2).
+struct UsageError {
+  std::string message;
+};
+
 // Thrown by a subcommand that a later version of Throng fills in.
 struct NotAvailable {
   std::string command, what;
 };
 
 struct InspectOptions {
-  std::filesystem::path input;
+  std::filesystem::path input;  // a model, or a .navmesh file
   mesh::ImportOptions import;
   std::optional<std::filesystem::path> png;
   int png_size = 1600;
+  std::string stage = "cells";  // for a .navmesh: cdt, bottlenecks, cells, tree, roadmap
   bool json = false;
 };
 int run_inspect(const InspectOptions& options);
+int inspect_navmesh(const InspectOptions& options);  // run_inspect on a .navmesh
+
+struct BakeOptions {
+  std::filesystem::path model;
+  std::optional<std::filesystem::path> output;  // default: MODEL's stem + .navmesh, here
+  std::optional<std::filesystem::path> config;  // a TOML file with a [bake] table
+  // Command-line values override the config file's.
+  std::optional<std::string> up;
+  std::optional<double> scale, cell_size, step_height, head_height, max_slope_deg, agent_radius, min_region_area;
+  std::optional<int> key_points;
+  std::vector<std::string> seeds;  // "X,Y" or "X,Y,Z"
+  bool json = false;
+};
+int run_bake(const BakeOptions& options);
 
 // bake, path, run, render, bench: parsed loosely until their issues land.
 int run_pending(const std::string& command);

@@ -4,6 +4,7 @@
 #include "throng/core/hash.hpp"
 #include "throng/core/log.hpp"
 #include "throng/core/timer.hpp"
+#include "throng/navmesh/navmesh_file.hpp"
 #include "throng/render/top_down.hpp"
 
 #include <nlohmann/json.hpp>
@@ -94,6 +95,8 @@ void print_text(const InspectOptions& options, const ModelSummary& s) {
 }  // namespace
 
 int run_inspect(const InspectOptions& options) {
+  if (options.input.extension() == ".navmesh" || navmesh::is_navmesh_file(options.input))
+    return inspect_navmesh(options);
   Stopwatch watch;
   const mesh::TriangleMesh mesh = mesh::load_model(options.input, options.import);
   ModelSummary summary = summarize(mesh);

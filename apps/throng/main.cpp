@@ -54,17 +54,38 @@ int run(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "Print only errors; no progress bars");
 
   app::InspectOptions inspect;
-  CLI::App* inspect_cmd = app.add_subcommand("inspect", "Describe a model (and, later, a .navmesh); draw it top-down");
-  inspect_cmd->add_option("file", inspect.input, "Model file (OBJ, glTF/GLB, PLY, FBX, STL, DAE, ...)")->required();
+  CLI::App* inspect_cmd = app.add_subcommand("inspect", "Describe a model or a .navmesh; draw it (top-down, or a bake stage)");
+  inspect_cmd->add_option("file", inspect.input, "Model file (OBJ, glTF/GLB, PLY, FBX, STL, DAE, ...) or .navmesh")->required();
   add_model_options(*inspect_cmd, inspect.import);
   inspect_cmd->add_option("--png", inspect.png, "Write a top-down picture coloured by height to this PNG");
   inspect_cmd->add_option("--size", inspect.png_size, "Longest side of the picture in pixels")
       ->check(CLI::Range(16, 16384))
       ->default_val(1600);
   inspect_cmd->add_flag("--json", inspect.json, "Print the description as JSON on stdout");
+  inspect_cmd->add_option("--stage", inspect.stage, "For a .navmesh, the bake stage to draw")
+      ->check(CLI::IsMember({"cdt", "bottlenecks", "cells", "tree", "roadmap"}))
+      ->default_val("cells");
+
+  app::BakeOptions bake;
+  CLI::App* bake_cmd = app.add_subcommand(
+      "bake", "Bake a model into a .navmesh: floor slicing, CDT, bottlenecks, convex cells, abstraction tree, roadmap");
+  bake_cmd->add_option("model", bake.model, "Model file (OBJ, glTF/GLB, PLY, FBX, ...)")->required();
+  bake_cmd->add_option("-o,--output", bake.output, "Output .navmesh file (default: MODEL's name + .navmesh, here)");
+  bake_cmd->add_option("--config", bake.config, "TOML file whose [bake] table sets the parameters");
+  bake_cmd->add_option("--up", bake.up, "Up axis of the model: y (default) or z")->check(CLI::IsMember({"y", "z"}));
+  bake_cmd->add_option("--scale", bake.scale, "Model units to metres")->check(CLI::PositiveNumber);
+  bake_cmd->add_option("--seed", bake.seeds, "Flood seed X,Y[,Z] in metres (repeatable; default: automatic)");
+  bake_cmd->add_option("--cell-size", bake.cell_size, "Spacing of the floor ray grid [m] (default 0.5)")
+      ->check(CLI::PositiveNumber);
+  bake_cmd->add_option("--step-height", bake.step_height, "Highest step walked over [m] (default 0.3)");
+  bake_cmd->add_option("--head-height", bake.head_height, "Top of the obstacle slab [m] (default 1.8)");
+  bake_cmd->add_option("--max-slope", bake.max_slope_deg, "Steepest walkable slope [deg] (default 45)");
+  bake_cmd->add_option("--key-points", bake.key_points, "Roadmap key points per portal (default 1)");
+  bake_cmd->add_option("--agent-radius", bake.agent_radius, "Key points' clearance from portal ends [m] (default 0.25)");
+  bake_cmd->add_option("--min-region-area", bake.min_region_area, "Smallest region flooded automatically [m2] (default 20)");
+  bake_cmd->add_flag("--json", bake.json, "Print the report as JSON on stdout");
 
   std::vector<std::string> ignored;
-  add_pending(app, "bake", "Bake a model into a .navmesh: floor slicing, CDT, bottlenecks, convex cells, roadmap", ignored);
   add_pending(app, "path", "Plan a path on a .navmesh between two points", ignored);
   add_pending(app, "run", "Run a scene: move its crowd and write trajectories and a summary", ignored);
   add_pending(app, "render", "Render a finished run to PNG frames or a video", ignored);
@@ -88,6 +109,7 @@ int run(int argc, char** argv) {
   log::set_level(quiet ? log::Level::error : verbose ? log::Level::debug : log::Level::info);
 
   if (inspect_cmd->parsed()) return app::run_inspect(inspect);
+  if (bake_cmd->parsed()) return app::run_bake(bake);
   for (CLI::App* sub : app.get_subcommands()) return app::run_pending(sub->get_name());
   return app::exit_bad_usage;
 }
@@ -102,6 +124,9 @@ int main(int argc, char** argv) {
   } catch (const throng::InputError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return throng::app::exit_bad_input;
+  } catch (const throng::app::UsageError& e) {
+    std::cerr << "error: " << e.message << '\n';
+    return throng::app::exit_bad_usage;
   } catch (const throng::app::NotAvailable& e) {
     std::cerr << "error: 'throng " << e.command << "' is not available yet in this version; it arrives with "
               << e.what << '\n';
