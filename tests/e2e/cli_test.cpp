@@ -47,7 +47,7 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, PendingSubcommandsSaySoClearly) {
-  for (const char* sub : {"bake", "path", "run", "render", "bench"}) {
+  for (const char* sub : {"path", "run", "render", "bench"}) {
     const RunResult r = throng({sub, "whatever", "--some-flag", "3"});
     expect_one_error(r, 3, "not available yet");
   }

@@ -7,6 +7,9 @@
 #include "throng/navmesh/slice.hpp"
 #include "throng/navmesh/topology.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace throng::navmesh {
 
 namespace {
@@ -54,10 +57,29 @@ void count_results(NavMesh& out, const Topology& topology) {
   c["roadmap_bytes"] = static_cast<double>(out.roadmap.memory_bytes());
 }
 
+// Vertices are single precision: beyond a million metres their spacing
+// exceeds 6 cm, too coarse for doors and corridors.
+constexpr double max_coordinate_m = 1e6;
+
+void check_coordinates(const mesh::TriangleMesh& mesh) {
+  const Aabb3 box = mesh.bounds();
+  if (box.empty()) throw InputError("model has no triangles");
+  const double reach = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
+  if (reach >= max_coordinate_m) {
+    char message[200];
+    std::snprintf(message, sizeof message,
+                  "model coordinates reach %.3g m; single-precision vertices are coarser than 6 cm beyond 1e6 m: "
+                  "move the model nearer the origin",
+                  reach);
+    throw InputError(message);
+  }
+}
+
 }  // namespace
 
 NavMesh bake(const mesh::TriangleMesh& mesh, const BakeParams& params, BakeContext& context) {
   check(params);
+  check_coordinates(mesh);
   NavMesh out;
   out.params = params;
 
