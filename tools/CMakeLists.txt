@@ -27,3 +27,13 @@ add_custom_command(
 add_custom_target(throng-assets ALL DEPENDS
   ${THRONG_GENERATED_ASSETS}/stadium.glb ${THRONG_GENERATED_ASSETS}/stadium_seats.csv
   ${THRONG_GENERATED_ASSETS}/city.glb)
+
+# The Recast baseline of `throng bench bake`: Recast is linked here only.
+find_package(Recast)
+if(Recast_FOUND)
+  add_executable(throng-recast-bake bench/recast_bake.cpp)
+  target_link_libraries(throng-recast-bake PRIVATE throng::mesh Recast::Recast nlohmann_json::nlohmann_json)
+  throng_set_warnings(throng-recast-bake)
+else()
+  message(STATUS "librecast-dev not found: throng bench bake runs without its Recast baseline")
+endif()

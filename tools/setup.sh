@@ -18,6 +18,8 @@ packages=(
   libnanoflann-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # baselines for the benchmarks (Recast/Detour)
+  librecast-dev
 )
 
 missing=()
