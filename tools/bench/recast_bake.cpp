@@ -80,20 +80,14 @@ void measure(const rcPolyMesh& mesh, Result& r) {
   r.polygons = mesh.npolys;
 }
 
-Result build(const throng::mesh::TriangleMesh& model, const Settings& s) {
-  // Recast is Y up: (x, y, z)_zup -> (x, z, -y).
+struct Geometry {
   std::vector<float> verts;
-  verts.reserve(model.positions.size() * 3);
-  for (const auto& p : model.positions) verts.insert(verts.end(), {p.x(), p.z(), -p.y()});
   std::vector<int> tris;
-  tris.reserve(model.triangles.size() * 3);
-  for (const auto& t : model.triangles)
-    for (auto i : t) tris.push_back(static_cast<int>(i));
-  const int nv = static_cast<int>(model.positions.size()), nt = static_cast<int>(model.triangles.size());
+  int vertex_count() const { return static_cast<int>(verts.size() / 3); }
+  int triangle_count() const { return static_cast<int>(tris.size() / 3); }
+};
 
-  Result r;
-  throng::Stopwatch watch;
-  rcContext ctx(false);
+rcConfig base_config(const Settings& s, const Geometry& g) {
   rcConfig cfg{};
   cfg.cs = s.cell_size;
   cfg.ch = s.cell_height;
@@ -108,9 +102,19 @@ Result build(const throng::mesh::TriangleMesh& model, const Settings& s) {
   cfg.maxVertsPerPoly = s.verts_per_poly;
   cfg.detailSampleDist = s.detail_dist * cfg.cs;
   cfg.detailSampleMaxError = s.detail_error * cfg.ch;
-  rcCalcBounds(verts.data(), nv, cfg.bmin, cfg.bmax);
+  rcCalcBounds(g.verts.data(), g.vertex_count(), cfg.bmin, cfg.bmax);
   rcCalcGridSize(cfg.bmin, cfg.bmax, cfg.cs, &cfg.width, &cfg.height);
+  return cfg;
+}
 
+// One Recast build over cfg's bounds (the whole model, or one tile).
+Result build_one(const rcConfig& cfg, const Geometry& g) {
+  Result r;
+  throng::Stopwatch watch;
+  rcContext ctx(false);
+  const int nv = g.vertex_count(), nt = g.triangle_count();
+  const float* verts = g.verts.data();
+  const int* tris = g.tris.data();
   auto fail = [&](const char* step) {
     r.failed_step = step;
     r.seconds = watch.seconds();
@@ -120,8 +124,8 @@ Result build(const throng::mesh::TriangleMesh& model, const Settings& s) {
   if (!rcCreateHeightfield(&ctx, *solid, cfg.width, cfg.height, cfg.bmin, cfg.bmax, cfg.cs, cfg.ch))
     return fail("rcCreateHeightfield");
   std::vector<unsigned char> areas(static_cast<std::size_t>(nt), 0);
-  rcMarkWalkableTriangles(&ctx, cfg.walkableSlopeAngle, verts.data(), nv, tris.data(), nt, areas.data());
-  if (!rcRasterizeTriangles(&ctx, verts.data(), nv, tris.data(), areas.data(), nt, *solid, cfg.walkableClimb))
+  rcMarkWalkableTriangles(&ctx, cfg.walkableSlopeAngle, verts, nv, tris, nt, areas.data());
+  if (!rcRasterizeTriangles(&ctx, verts, nv, tris, areas.data(), nt, *solid, cfg.walkableClimb))
     return fail("rcRasterizeTriangles");
   rcFilterLowHangingWalkableObstacles(&ctx, cfg.walkableClimb, *solid);
   rcFilterLedgeSpans(&ctx, cfg.walkableHeight, cfg.walkableClimb, *solid);
@@ -132,7 +136,7 @@ Result build(const throng::mesh::TriangleMesh& model, const Settings& s) {
   solid.reset();
   if (!rcErodeWalkableArea(&ctx, cfg.walkableRadius, *chf)) return fail("rcErodeWalkableArea");
   if (!rcBuildDistanceField(&ctx, *chf)) return fail("rcBuildDistanceField");
-  if (!rcBuildRegions(&ctx, *chf, 0, cfg.minRegionArea, cfg.mergeRegionArea)) return fail("rcBuildRegions");
+  if (!rcBuildRegions(&ctx, *chf, cfg.borderSize, cfg.minRegionArea, cfg.mergeRegionArea)) return fail("rcBuildRegions");
   Owned<rcContourSet> contours(rcAllocContourSet());
   if (!rcBuildContours(&ctx, *chf, cfg.maxSimplificationError, cfg.maxEdgeLen, *contours))
     return fail("rcBuildContours");
@@ -147,20 +151,80 @@ Result build(const throng::mesh::TriangleMesh& model, const Settings& s) {
   return r;
 }
 
+// Tiles of tile_cells x tile_cells cells, each with Recast's usual border;
+// areas add up, the largest part is not stitched across tiles.
+Result build_tiled(const Settings& s, const Geometry& g, int tile_cells) {
+  const rcConfig whole = base_config(s, g);
+  const int border = whole.walkableRadius + 3;
+  const int tiles_x = (whole.width + tile_cells - 1) / tile_cells, tiles_z = (whole.height + tile_cells - 1) / tile_cells;
+  Result total;
+  total.ok = true;
+  throng::Stopwatch watch;
+  for (int tz = 0; tz < tiles_z; ++tz)
+    for (int tx = 0; tx < tiles_x; ++tx) {
+      rcConfig cfg = whole;
+      cfg.tileSize = tile_cells;
+      cfg.borderSize = border;
+      cfg.width = cfg.height = tile_cells + 2 * border;
+      cfg.bmin[0] = whole.bmin[0] + static_cast<float>(tx * tile_cells - border) * cfg.cs;
+      cfg.bmin[2] = whole.bmin[2] + static_cast<float>(tz * tile_cells - border) * cfg.cs;
+      cfg.bmax[0] = whole.bmin[0] + static_cast<float>((tx + 1) * tile_cells + border) * cfg.cs;
+      cfg.bmax[2] = whole.bmin[2] + static_cast<float>((tz + 1) * tile_cells + border) * cfg.cs;
+      // Only the triangles that overlap the tile, as Recast's demo does with its chunky mesh.
+      Geometry tile{g.verts, {}};
+      for (int t = 0; t < g.triangle_count(); ++t) {
+        float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
+        for (int k = 0; k < 3; ++k) {
+          const float* v = &g.verts[3 * g.tris[3 * t + k]];
+          lo[0] = std::min(lo[0], v[0]), hi[0] = std::max(hi[0], v[0]);
+          lo[1] = std::min(lo[1], v[2]), hi[1] = std::max(hi[1], v[2]);
+        }
+        if (hi[0] < cfg.bmin[0] || lo[0] > cfg.bmax[0] || hi[1] < cfg.bmin[2] || lo[1] > cfg.bmax[2]) continue;
+        tile.tris.insert(tile.tris.end(), {g.tris[3 * t], g.tris[3 * t + 1], g.tris[3 * t + 2]});
+      }
+      if (tile.tris.empty()) continue;
+      const Result r = build_one(cfg, tile);
+      if (!r.ok) {
+        total.ok = false;
+        total.failed_step = r.failed_step;
+        break;
+      }
+      total.polygons += r.polygons;
+      total.area += r.area;
+      total.largest_part_area = std::max(total.largest_part_area, r.largest_part_area);
+    }
+  total.seconds = watch.seconds();
+  return total;
+}
+
+Result build(const throng::mesh::TriangleMesh& model, const Settings& s, int tile_cells) {
+  // Recast is Y up: (x, y, z)_zup -> (x, z, -y).
+  Geometry g;
+  g.verts.reserve(model.positions.size() * 3);
+  for (const auto& p : model.positions) g.verts.insert(g.verts.end(), {p.x(), p.z(), -p.y()});
+  g.tris.reserve(model.triangles.size() * 3);
+  for (const auto& t : model.triangles)
+    for (auto i : t) g.tris.push_back(static_cast<int>(i));
+  if (tile_cells > 0) return build_tiled(s, g, tile_cells);
+  return build_one(base_config(s, g), g);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: throng-recast-bake MODEL [--up y|z] [--cell-size M] [--agent-radius M]\n";
+    std::cerr << "usage: throng-recast-bake MODEL [--up y|z] [--cell-size M] [--agent-radius M] [--tile-cells N]\n";
     return argc < 2 ? 2 : 0;
   }
   throng::mesh::ImportOptions import;
   Settings settings;
+  int tile_cells = 0;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--up") import.up = throng::mesh::parse_up_axis(value);
     else if (flag == "--cell-size") settings.cell_size = std::stof(value);
     else if (flag == "--agent-radius") settings.agent_radius = std::stof(value);
+    else if (flag == "--tile-cells") tile_cells = std::stoi(value);
     else {
       std::cerr << "error: unknown option " << flag << '\n';
       return 2;
@@ -168,11 +232,11 @@ int main(int argc, char** argv) {
   }
   try {
     const auto model = throng::mesh::load_model(argv[1], import);
-    const Result r = build(model, settings);
+    const Result r = build(model, settings, tile_cells);
     nlohmann::json j = {{"model", argv[1]},       {"ok", r.ok},
                         {"seconds", r.seconds},   {"polygons", r.polygons},
                         {"area_m2", r.area},      {"largest_part_area_m2", r.largest_part_area},
-                        {"cell_size", settings.cell_size}, {"agent_radius", settings.agent_radius}};
+                        {"cell_size", settings.cell_size}, {"agent_radius", settings.agent_radius}, {"tile_cells", tile_cells}};
     if (!r.ok) j["failed_step"] = r.failed_step;
     std::cout << j.dump() << '\n';
   } catch (const throng::InputError& e) {
