@@ -5,8 +5,15 @@ add_executable(throng
   inspect_command.cpp
   inspect_navmesh.cpp
   bake_command.cpp
+  bench_command.cpp
   pending_command.cpp)
 target_include_directories(throng PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(throng PRIVATE throng::core throng::mesh throng::navmesh throng::scenario throng::render CLI11::CLI11 nlohmann_json::nlohmann_json)
 throng_set_warnings(throng)
+# Where `throng bench` finds its default models and the Recast baseline in a build tree.
+target_compile_definitions(throng PRIVATE
+  THRONG_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  THRONG_DEFAULT_GENERATED_ASSETS="${THRONG_GENERATED_ASSETS}"
+  THRONG_DEFAULT_EXTERNAL_ASSETS="${THRONG_EXTERNAL_ASSETS}"
+  THRONG_RECAST_BAKE_EXE="$<$<TARGET_EXISTS:throng-recast-bake>:$<TARGET_FILE:throng-recast-bake>>")
 install(TARGETS throng RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

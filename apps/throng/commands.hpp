@@ -3,6 +3,7 @@
 // (CLI11 is included there only) into these plain option structs.
 
 #include "throng/mesh/load_model.hpp"
+#include "throng/navmesh/bake_params.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -54,7 +55,18 @@ struct BakeOptions {
 };
 int run_bake(const BakeOptions& options);
 
-// bake, path, run, render, bench: parsed loosely until their issues land.
+struct BenchOptions {
+  std::string suite = "bake";
+  std::vector<std::filesystem::path> models;  // default: the scene models and the external meshes
+  int repeat = 3;
+  std::optional<std::filesystem::path> json;
+  bool no_recast = false;
+  std::string recast_exe;  // the throng-recast-bake program
+  navmesh::BakeParams params;
+};
+int run_bench(const BenchOptions& options);
+
+// path, run, render: parsed loosely until their issues land.
 int run_pending(const std::string& command);
 
 }  // namespace throng::app

@@ -89,7 +89,14 @@ int run(int argc, char** argv) {
   add_pending(app, "path", "Plan a path on a .navmesh between two points", ignored);
   add_pending(app, "run", "Run a scene: move its crowd and write trajectories and a summary", ignored);
   add_pending(app, "render", "Render a finished run to PNG frames or a video", ignored);
-  add_pending(app, "bench", "Time whole scenarios and the bake", ignored);
+  app::BenchOptions bench;
+  bench.recast_exe = THRONG_RECAST_BAKE_EXE;
+  CLI::App* bench_cmd = app.add_subcommand("bench", "Time the bake (and, later, whole scenarios) against baselines");
+  bench_cmd->add_option("suite", bench.suite, "What to time: bake")->default_val("bake");
+  bench_cmd->add_option("--model", bench.models, "Models to bake (repeatable; default: scene models and external meshes)");
+  bench_cmd->add_option("--repeat", bench.repeat, "Runs per model; medians are reported")->check(CLI::Range(1, 100));
+  bench_cmd->add_option("--json", bench.json, "Write the results as JSON to this file");
+  bench_cmd->add_flag("--no-recast", bench.no_recast, "Skip the Recast baseline");
 
   try {
     app.parse(argc, argv);
@@ -110,6 +117,7 @@ int run(int argc, char** argv) {
 
   if (inspect_cmd->parsed()) return app::run_inspect(inspect);
   if (bake_cmd->parsed()) return app::run_bake(bake);
+  if (bench_cmd->parsed()) return app::run_bench(bench);
   for (CLI::App* sub : app.get_subcommands()) return app::run_pending(sub->get_name());
   return app::exit_bad_usage;
 }

@@ -47,10 +47,11 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, PendingSubcommandsSaySoClearly) {
-  for (const char* sub : {"path", "run", "render", "bench"}) {
+  for (const char* sub : {"path", "run", "render"}) {
     const RunResult r = throng({sub, "whatever", "--some-flag", "3"});
     expect_one_error(r, 3, "not available yet");
   }
+  expect_one_error(throng({"bench", "scenarios"}), 3, "not available yet");
 }
 
 TEST(Cli, BadModelsAreOneErrorLineNamingTheFile) {
