@@ -2,7 +2,7 @@
 // Stage 5 (L&D §3.1, "Convex cell optimisation"): navigable triangles are
 // merged into convex cells. Free segments are visited by decreasing length;
 // the two cells sharing one are merged iff the union is convex and the shared
-// segment is longer than every free segment bounding the union. What remains
+// segment is at least as long as every free segment bounding the union. What remains
 // free between cells are the portals; their lengths mark the bottlenecks.
 
 #include "throng/core/vec.hpp"
