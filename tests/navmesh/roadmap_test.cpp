@@ -38,18 +38,22 @@ struct Baked {
   Roadmap roadmap;
 };
 
-BakeParams params_with(int keys, double radius) {
+// No cap on the size of the nodes that store paths, unless a test asks.
+constexpr int unlimited_boundary = 1 << 30;
+
+BakeParams params_with(int keys, double radius, int max_boundary_keys = unlimited_boundary) {
   BakeParams params;
   params.key_points = keys;
   params.agent_radius = radius;
+  params.max_node_boundary_keys = max_boundary_keys;
   return params;
 }
 
-Baked bake(CellMesh mesh, int keys = 1, double radius = 0.25) {
+Baked bake(CellMesh mesh, int keys = 1, double radius = 0.25, int max_boundary_keys = unlimited_boundary) {
   Baked baked{std::move(mesh), {}, {}, {}};
   baked.topology = build_topology(baked.mesh);
   baked.tree = build_abstraction(baked.mesh, baked.topology);
-  baked.roadmap = build_roadmap(baked.mesh, baked.tree, params_with(keys, radius));
+  baked.roadmap = build_roadmap(baked.mesh, baked.tree, params_with(keys, radius, max_boundary_keys));
   return baked;
 }
 
@@ -295,6 +299,36 @@ TEST(Roadmap, AbstractPathsAreContinuousShortestReferencePaths) {
       expect_ranges_and_references(baked);
       expect_abstract_paths_are_shortest(baked);
     }
+}
+
+TEST(Roadmap, LargeNodesAndTheirAncestorsStoreNoPaths) {
+  const CellMesh mesh = grid_mesh(test_meshes::random_grid_rows(14, 12, 0.15, 5));
+  const int cap = 6;
+  const Baked capped = bake(mesh, 1, 0.25, cap), full = bake(mesh, 1, 0.25);
+  const auto& tree = capped.tree;
+  ASSERT_EQ(capped.roadmap.node_has_paths.size(), tree.nodes.size());
+  std::size_t without = 0;
+  for (std::uint32_t n = 0; n < tree.nodes.size(); ++n) {
+    const auto& node = tree.nodes[n];
+    const std::uint32_t stored = capped.roadmap.node_first_path[n + 1] - capped.roadmap.node_first_path[n];
+    if (node.children.empty()) {
+      EXPECT_EQ(capped.roadmap.node_has_paths[n], 1) << "cells always keep their straight paths";
+      continue;
+    }
+    bool child_without = false;
+    for (std::uint32_t c : node.children) child_without |= capped.roadmap.node_has_paths[c] == 0;
+    const bool expected = node.boundary_portals.size() <= static_cast<std::size_t>(cap) && !child_without;
+    EXPECT_EQ(capped.roadmap.node_has_paths[n] == 1, expected) << "node " << n;
+    if (!expected) {
+      EXPECT_EQ(stored, 0u) << "node " << n;
+      ++without;
+    } else {
+      // Nodes under the cap keep exactly the paths of the uncapped roadmap.
+      EXPECT_EQ(stored, full.roadmap.node_first_path[n + 1] - full.roadmap.node_first_path[n]) << "node " << n;
+    }
+  }
+  EXPECT_GT(without, 0u) << "the cap should bite on this mesh";
+  EXPECT_LT(capped.roadmap.paths.size(), full.roadmap.paths.size());
 }
 
 TEST(Roadmap, MemoryGrowsWithKeyPoints) {

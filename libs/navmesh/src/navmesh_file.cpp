@@ -119,7 +119,7 @@ void write_params(Writer& w, const BakeParams& p) {
   w.f64(p.step_height), w.f64(p.head_height), w.f64(p.max_slope_deg), w.f64(p.cell_size);
   w.list(p.seeds, [&](const Vec3& s) { w.vec3(s); });
   w.f64(p.min_region_area), w.f64(p.min_region_fraction), w.f64(p.collinear_angle_deg), w.f64(p.collinear_distance);
-  w.i32(p.key_points), w.f64(p.agent_radius);
+  w.i32(p.key_points), w.f64(p.agent_radius), w.i32(p.max_node_boundary_keys);
 }
 
 void write_triangulation(Writer& w, const Triangulation& t) {
@@ -165,6 +165,7 @@ void write_roadmap(Writer& w, const Roadmap& r) {
   });
   w.list(r.parts, [&](const PathRef& p) { w.u32(p.node), w.u32(p.path), w.u8(p.reversed ? 1 : 0); });
   w.list(r.node_first_path, [&](std::uint32_t f) { w.u32(f); });
+  w.list(r.node_has_paths, [&](std::uint8_t h) { w.u8(h); });
 }
 
 std::string payload_of(const NavMesh& n) {
@@ -194,7 +195,7 @@ BakeParams read_params(Reader& r) {
   p.seeds = r.list<Vec3>(24, [&] { return r.vec3(); });
   p.min_region_area = r.f64(), p.min_region_fraction = r.f64();
   p.collinear_angle_deg = r.f64(), p.collinear_distance = r.f64();
-  p.key_points = r.i32(), p.agent_radius = r.f64();
+  p.key_points = r.i32(), p.agent_radius = r.f64(), p.max_node_boundary_keys = r.i32();
   return p;
 }
 
@@ -306,6 +307,9 @@ Roadmap read_roadmap(Reader& r, const CellMesh& cells, const AbstractionTree& tr
     return p;
   });
   m.node_first_path = r.list<std::uint32_t>(4, [&] { return r.u32(); });
+  m.node_has_paths = r.list<std::uint8_t>(1, [&] { return r.u8(); });
+  if (!m.node_has_paths.empty() && m.node_has_paths.size() != tree.nodes.size())
+    r.corrupt("the roadmap's path flags do not match the tree");
   for (const KeyPoint& k : m.key_points)
     if (k.portal >= cells.portals.size()) r.corrupt("a key point refers to a missing portal");
   for (const RoadmapPath& p : m.paths)

@@ -10,7 +10,7 @@ namespace throng::navmesh {
 
 std::size_t Roadmap::memory_bytes() const {
   return key_points.size() * sizeof(KeyPoint) + paths.size() * sizeof(RoadmapPath) + parts.size() * sizeof(PathRef) +
-         node_first_path.size() * sizeof(std::uint32_t);
+         node_first_path.size() * sizeof(std::uint32_t) + node_has_paths.size();
 }
 
 namespace {
@@ -53,7 +53,7 @@ class RoadmapBuilder {
 
  private:
   void add_cell_paths(std::uint32_t cell);
-  void add_abstract_paths(std::uint32_t node);
+  bool add_abstract_paths(std::uint32_t node);  // false: too large, stores no paths
   void build_local_graph(const AbstractNode& node);
   std::uint32_t local_vertex(std::uint32_t key);
   void clear_local_graph();
@@ -63,6 +63,7 @@ class RoadmapBuilder {
   const CellMesh& mesh_;
   const AbstractionTree& tree_;
   std::uint32_t k_;
+  std::size_t max_boundary_keys_;
   Roadmap roadmap_;
 
   // Scratch of the search inside one abstract node, reused from node to node.
@@ -77,7 +78,10 @@ class RoadmapBuilder {
 };
 
 RoadmapBuilder::RoadmapBuilder(const CellMesh& mesh, const AbstractionTree& tree, const BakeParams& params)
-    : mesh_(mesh), tree_(tree), k_(static_cast<std::uint32_t>(params.key_points)) {
+    : mesh_(mesh),
+      tree_(tree),
+      k_(static_cast<std::uint32_t>(params.key_points)),
+      max_boundary_keys_(static_cast<std::size_t>(params.max_node_boundary_keys)) {
   check(params);
   roadmap_.keys_per_portal = k_;
   place_key_points(mesh, k_, params.agent_radius, roadmap_.key_points);
@@ -88,13 +92,16 @@ RoadmapBuilder::RoadmapBuilder(const CellMesh& mesh, const AbstractionTree& tree
 // order always finds the children's paths ready.
 Roadmap RoadmapBuilder::build() {
   roadmap_.node_first_path.reserve(tree_.nodes.size() + 1);
+  roadmap_.node_has_paths.reserve(tree_.nodes.size());
   for (std::size_t n = 0; n < tree_.nodes.size(); ++n) {
     roadmap_.node_first_path.push_back(static_cast<std::uint32_t>(roadmap_.paths.size()));
     const auto node = static_cast<std::uint32_t>(n);
-    if (tree_.nodes[n].children.empty())
+    if (tree_.nodes[n].children.empty()) {
       add_cell_paths(node);
-    else
-      add_abstract_paths(node);
+      roadmap_.node_has_paths.push_back(1);
+    } else {
+      roadmap_.node_has_paths.push_back(add_abstract_paths(node) ? 1 : 0);
+    }
   }
   roadmap_.node_first_path.push_back(static_cast<std::uint32_t>(roadmap_.paths.size()));
   return std::move(roadmap_);
@@ -117,8 +124,16 @@ void RoadmapBuilder::add_cell_paths(std::uint32_t cell) {
 // its boundary, as references to its children's paths. Dijkstra runs over
 // one level only, the children's paths, so the graph stays small even near
 // the root. Pairs on one portal are left out, as in a cell.
-void RoadmapBuilder::add_abstract_paths(std::uint32_t node) {
+//
+// A node with more boundary key points than params.max_node_boundary_keys
+// stores none (their number grows as the square of the boundary: a stadium's
+// concourse would hold millions), and neither does a node with such a child,
+// whose paths its own would be made of; the planner descends into them.
+bool RoadmapBuilder::add_abstract_paths(std::uint32_t node) {
   const AbstractNode& abstract = tree_.nodes[node];
+  if (abstract.boundary_portals.size() * k_ > max_boundary_keys_) return false;
+  for (std::uint32_t child : abstract.children)
+    if (!roadmap_.node_has_paths[child]) return false;
   build_local_graph(abstract);
   std::vector<std::uint32_t> boundary_keys;
   for (std::uint32_t p : abstract.boundary_portals)
@@ -143,6 +158,7 @@ void RoadmapBuilder::add_abstract_paths(std::uint32_t node) {
     }
   }
   clear_local_graph();
+  return true;
 }
 
 std::uint32_t RoadmapBuilder::local_vertex(std::uint32_t key) {

@@ -87,6 +87,7 @@ BakeConfig read_bake_config(const std::filesystem::path& path, BakeConfig base) 
       {"collinear_distance", [&](auto& n, auto& k) { p.collinear_distance = r.number(n, k); }},
       {"key_points", [&](auto& n, auto& k) { p.key_points = static_cast<int>(r.integer(n, k)); }},
       {"agent_radius", [&](auto& n, auto& k) { p.agent_radius = r.number(n, k); }},
+      {"max_node_boundary_keys", [&](auto& n, auto& k) { p.max_node_boundary_keys = static_cast<int>(r.integer(n, k)); }},
       {"seeds", [&](auto& n, auto& k) { p.seeds = r.points(n, k); }},
   };
   for (const auto& [key, node] : *bake) {

@@ -25,6 +25,8 @@ struct BakeParams {
   // Roadmap (L&D §3.3).
   int key_points = 1;          // [Limit: >= 1] key points per portal
   double agent_radius = 0.25;  // [m] [Limit: >= 0] key points keep this clearance from portal ends
+  int max_node_boundary_keys = 32;   // [Limit: >= 2] abstract nodes with more boundary key points store no
+                                     // paths (their count grows with the square of the boundary)
 };
 
 // Throws InputError naming the offending key when a limit is broken.

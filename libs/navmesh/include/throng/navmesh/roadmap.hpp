@@ -42,6 +42,10 @@ struct Roadmap {
   std::vector<PathRef> parts;
   std::vector<std::uint32_t> node_first_path;  // per tree node, with a final sentinel: node n owns
                                                // paths [node_first_path[n], node_first_path[n+1])
+  // Per tree node: 1 when its traversals are stored (always for cells). A
+  // node with more than BakeParams::max_node_boundary_keys boundary key
+  // points, or with such a node below it, stores none: planning splits it.
+  std::vector<std::uint8_t> node_has_paths;
   std::size_t memory_bytes() const;
 };
 

@@ -15,6 +15,7 @@
 //   collinear_distance = 0.01  # m
 //   key_points = 1
 //   agent_radius = 0.25   # m
+//   max_node_boundary_keys = 32
 //   seeds = [[10.0, 5.0], [3.0, 4.0, 0.0]]   # x, y[, z] in m
 
 #include "throng/mesh/load_model.hpp"
