@@ -77,3 +77,6 @@ throng_add_navmesh_test(navmesh_tree_tests
 throng_add_navmesh_test(navmesh_file_tests
   SOURCES navmesh/navmesh_file_test.cpp
   STAGES navmesh_file)
+throng_add_navmesh_test(navmesh_measure_tests
+  SOURCES navmesh/measure_test.cpp
+  STAGES measure)

@@ -21,8 +21,9 @@ class WallGrid {
   WallGrid(std::vector<Segment2> walls, double bucket) : walls_(std::move(walls)), bucket_(bucket) {
     for (std::uint32_t i = 0; i < walls_.size(); ++i) {
       const Segment2& s = walls_[i];
-      const auto [x0, x1] = std::minmax(key(s.a.x()), key(s.b.x()));
-      const auto [y0, y1] = std::minmax(key(s.a.y()), key(s.b.y()));
+      // (std::minmax of two temporaries would return dangling references.)
+      const long x0 = std::min(key(s.a.x()), key(s.b.x())), x1 = std::max(key(s.a.x()), key(s.b.x()));
+      const long y0 = std::min(key(s.a.y()), key(s.b.y())), y1 = std::max(key(s.a.y()), key(s.b.y()));
       for (long x = x0; x <= x1; ++x)
         for (long y = y0; y <= y1; ++y) buckets_[pack(x, y)].push_back(i);
     }
