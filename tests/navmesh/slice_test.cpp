@@ -214,6 +214,28 @@ TEST(Slice, RampOfTheStepHeightPerCellIsOneLevel) {
   EXPECT_EQ(result.levels[0].obstacles.size(), 4u);
 }
 
+TEST(Slice, WalkableHillSteeperThanTheStepPerCellIsOneLevel) {
+  MeshMaker maker;
+  // 40 degrees: 0.42 m per 0.5 m cell, more than the 0.3 m step, but a
+  // smooth slope within the walkable limit, not a ledge.
+  const double rise = 10 * std::tan(40 * M_PI / 180);
+  maker.begin("hill").quad({0, 0, 0}, {10, 0, rise}, {10, 5, rise}, {0, 5, 0});
+  const SliceResult result = run_slice(maker.mesh());
+  ASSERT_EQ(result.levels.size(), 1u);
+  EXPECT_GT(result.levels[0].max_height - result.levels[0].min_height, 7.0);
+  EXPECT_EQ(result.levels[0].obstacles.size(), 4u);  // the border only, nothing across the slope
+}
+
+TEST(Slice, LedgeOnFlatGroundStaysABorderThoughSlopesClimbMore) {
+  MeshMaker maker;
+  // A 0.4 m ledge: less than a 40-degree slope climbs per cell, but flat on
+  // both sides, so it is a step too high, not a slope.
+  maker.begin("low").floor(0, 0, 10, 10, 0);
+  maker.begin("high").floor(10, 0, 20, 10, 0.4);
+  const SliceResult result = run_slice(maker.mesh());
+  ASSERT_EQ(result.levels.size(), 2u);
+}
+
 TEST(Slice, DiagonalStaircaseIsClimbedNotBlocked) {
   // Ten solid steps of 0.2 x 0.6 m, 3 m wide, running at 45 degrees up to a
   // landing at 2 m; the ground goes on under them.

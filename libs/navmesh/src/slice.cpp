@@ -95,11 +95,18 @@ void intersect_packet(const int* valid, RTCScene scene, RTCIntersectContext* con
 // hands the filter a pointer to `context`, the first member of this
 // standard-layout struct; the ray's id says which ray of the packet it is
 // (Embree may reorder packets before calling filters).
+// A walkable surface found by a ray: its height and its slope, so that
+// neighbouring samples on a ramp or a hill are told apart from a ledge.
+struct FloorHit {
+  double z = 0;          // local height [m]
+  float gx = 0, gy = 0;  // dz/dx, dz/dy of the surface
+};
+
 struct HitCollector {
   RTCIntersectContext context;
   const FloorPlane* planes = nullptr;
-  std::array<double, kPacket> x{}, y{};                         // local XY of each ray
-  std::array<std::vector<double>, kPacket>* heights = nullptr;  // local z of each walkable hit
+  std::array<double, kPacket> x{}, y{};                           // local XY of each ray
+  std::array<std::vector<FloorHit>, kPacket>* heights = nullptr;  // each walkable hit
 };
 
 // Records the walkable hits and rejects every hit, so that one traversal
@@ -111,7 +118,8 @@ void collect_walkable_hit(const RTCFilterFunctionNArguments* args) {
     const FloorPlane& plane = collector->planes[RTCHitN_primID(args->hit, args->N, lane)];
     if (plane.walkable) {
       const unsigned ray = RTCRayN_id(args->ray, args->N, lane);
-      (*collector->heights)[ray].push_back(plane.height_at(collector->x[ray], collector->y[ray]));
+      (*collector->heights)[ray].push_back({plane.height_at(collector->x[ray], collector->y[ray]),
+                                            static_cast<float>(plane.gx), static_cast<float>(plane.gy)});
     }
     args->valid[lane] = 0;
   }
@@ -207,6 +215,7 @@ Grid make_grid(const Aabb3& bounds, double cell) {
 struct ColumnFloors {
   std::vector<std::uint32_t> first;
   std::vector<double> height;
+  std::vector<float> gx, gy;  // slope of the surface of each sample
 
   std::size_t begin(std::size_t c) const { return first[c]; }
   std::size_t end(std::size_t c) const { return first[c + 1]; }
@@ -215,22 +224,30 @@ struct ColumnFloors {
 
 // Hits closer than the step height are one floor (a slab's top and bottom,
 // a rug on a floor): keep the highest of each such run (L&D 2004 §3.1).
-void merge_column_hits(std::vector<double>& hits, double step, std::vector<double>& out) {
-  std::sort(hits.begin(), hits.end(), std::greater<>());
-  for (std::size_t k = 0; k < hits.size(); ++k)
-    if (k == 0 || hits[k - 1] - hits[k] > step + kHeightTolerance) out.push_back(hits[k]);
-}
-
 struct RowFloors {
   std::vector<std::uint32_t> count;  // per column of the row
   std::vector<double> height;
+  std::vector<float> gx, gy;
 };
+
+void merge_column_hits(std::vector<FloorHit>& hits, double step, RowFloors& out) {
+  // Highest first; equal heights by slope, so the order never depends on Embree's.
+  std::sort(hits.begin(), hits.end(), [](const FloorHit& a, const FloorHit& b) {
+    return std::tie(a.z, a.gx, a.gy) > std::tie(b.z, b.gx, b.gy);
+  });
+  for (std::size_t k = 0; k < hits.size(); ++k)
+    if (k == 0 || hits[k - 1].z - hits[k].z > step + kHeightTolerance) {
+      out.height.push_back(hits[k].z);
+      out.gx.push_back(hits[k].gx);
+      out.gy.push_back(hits[k].gy);
+    }
+}
 
 RowFloors cast_row(RTCScene scene, const std::vector<FloorPlane>& planes, const Grid& grid, const Vec3& origin,
                    float top, double step, std::size_t j) {
   RowFloors row;
   row.count.resize(grid.nx);
-  std::array<std::vector<double>, kPacket> hits;
+  std::array<std::vector<FloorHit>, kPacket> hits;
   HitCollector collector;
   rtcInitIntersectContext(&collector.context);
   collector.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
@@ -258,7 +275,7 @@ RowFloors cast_row(RTCScene scene, const std::vector<FloorPlane>& planes, const 
     intersect_packet(valid.data(), scene, &collector.context, &rays);
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t before = row.height.size();
-      merge_column_hits(hits[k], step, row.height);
+      merge_column_hits(hits[k], step, row);
       row.count[i0 + k] = static_cast<std::uint32_t>(row.height.size() - before);
     }
   }
@@ -281,6 +298,8 @@ ColumnFloors cast_floor_rays(RTCScene scene, const std::vector<FloorPlane>& plan
   ColumnFloors floors;
   floors.first.resize(grid.columns() + 1);
   floors.height.reserve(total);
+  floors.gx.reserve(total);
+  floors.gy.reserve(total);
   for (std::size_t j = 0; j < grid.ny; ++j) {
     auto at = static_cast<std::uint32_t>(floors.height.size());
     for (std::size_t i = 0; i < grid.nx; ++i) {
@@ -288,6 +307,8 @@ ColumnFloors cast_floor_rays(RTCScene scene, const std::vector<FloorPlane>& plan
       at += rows[j].count[i];
     }
     floors.height.insert(floors.height.end(), rows[j].height.begin(), rows[j].height.end());
+    floors.gx.insert(floors.gx.end(), rows[j].gx.begin(), rows[j].gx.end());
+    floors.gy.insert(floors.gy.end(), rows[j].gy.begin(), rows[j].gy.end());
     rows[j] = {};  // keeps the peak memory near one copy of the samples
   }
   floors.first[grid.columns()] = static_cast<std::uint32_t>(total);
@@ -351,10 +372,22 @@ class DisjointSets {
   std::vector<std::uint32_t> parent_;
 };
 
-void join_columns(const ColumnFloors& floors, std::size_t c, std::size_t d, double step, DisjointSets& sets) {
+// Two samples of neighbouring columns are the same floor when their heights
+// differ by at most the step height, plus what the surface's own slope
+// climbs over one cell: a 40-degree hill rises 0.42 m per 0.5 m cell without
+// any step in it, while a ledge on flat ground still parts at the step height.
+double allowed_climb(const ColumnFloors& floors, std::size_t s, std::size_t t, bool along_x, double cell,
+                     double step) {
+  const float slope_s = along_x ? floors.gx[s] : floors.gy[s];
+  const float slope_t = along_x ? floors.gx[t] : floors.gy[t];
+  return step + kHeightTolerance + cell * std::max(std::abs(slope_s), std::abs(slope_t));
+}
+
+void join_columns(const ColumnFloors& floors, std::size_t c, std::size_t d, bool along_x, double cell, double step,
+                  DisjointSets& sets) {
   for (std::size_t s = floors.begin(c); s < floors.end(c); ++s)
     for (std::size_t t = floors.begin(d); t < floors.end(d); ++t)
-      if (std::abs(floors.height[s] - floors.height[t]) <= step + kHeightTolerance)
+      if (std::abs(floors.height[s] - floors.height[t]) <= allowed_climb(floors, s, t, along_x, cell, step))
         sets.unite(static_cast<std::uint32_t>(s), static_cast<std::uint32_t>(t));
 }
 
@@ -370,8 +403,8 @@ Components label_components(const Grid& grid, const ColumnFloors& floors, double
   for (std::size_t j = 0; j < grid.ny; ++j)
     for (std::size_t i = 0; i < grid.nx; ++i) {
       const std::size_t c = grid.column(i, j);
-      if (i + 1 < grid.nx) join_columns(floors, c, c + 1, step, sets);
-      if (j + 1 < grid.ny) join_columns(floors, c, c + grid.nx, step, sets);
+      if (i + 1 < grid.nx) join_columns(floors, c, c + 1, true, grid.cell, step, sets);
+      if (j + 1 < grid.ny) join_columns(floors, c, c + grid.nx, false, grid.cell, step, sets);
     }
   Components components;
   components.of_sample = sets.component_numbers();
@@ -541,9 +574,11 @@ struct BorderPiece {
   bool operator==(const BorderPiece& o) const { return key() == o.key(); }
 };
 
-bool has_floor_within(const ColumnFloors& floors, std::size_t c, double height, double step) {
-  for (std::size_t s = floors.begin(c); s < floors.end(c); ++s)
-    if (std::abs(floors.height[s] - height) <= step + kHeightTolerance) return true;
+// Whether column c has a floor that sample `s` walks onto (see allowed_climb).
+bool has_floor_within(const ColumnFloors& floors, std::size_t c, std::size_t s, bool along_x, double cell,
+                      double step) {
+  for (std::size_t t = floors.begin(c); t < floors.end(c); ++t)
+    if (std::abs(floors.height[t] - floors.height[s]) <= allowed_climb(floors, s, t, along_x, cell, step)) return true;
   return false;
 }
 
@@ -558,11 +593,13 @@ void find_border_pieces(const Grid& grid, const ColumnFloors& floors, const Leve
     for (std::size_t s = floors.begin(c); s < floors.end(c); ++s) {
       const std::uint32_t k = levels.of_sample(s);
       if (k == kNoLevel) continue;
-      const double h = floors.height[s];
-      if (i == 0 || !has_floor_within(floors, c - 1, h, step)) out.push_back({k, true, u32(i), u32(j)});
-      if (i + 1 == grid.nx || !has_floor_within(floors, c + 1, h, step)) out.push_back({k, true, u32(i + 1), u32(j)});
-      if (j == 0 || !has_floor_within(floors, c - grid.nx, h, step)) out.push_back({k, false, u32(j), u32(i)});
-      if (j + 1 == grid.ny || !has_floor_within(floors, c + grid.nx, h, step))
+      const double cell = grid.cell;
+      if (i == 0 || !has_floor_within(floors, c - 1, s, true, cell, step)) out.push_back({k, true, u32(i), u32(j)});
+      if (i + 1 == grid.nx || !has_floor_within(floors, c + 1, s, true, cell, step))
+        out.push_back({k, true, u32(i + 1), u32(j)});
+      if (j == 0 || !has_floor_within(floors, c - grid.nx, s, false, cell, step))
+        out.push_back({k, false, u32(j), u32(i)});
+      if (j + 1 == grid.ny || !has_floor_within(floors, c + grid.nx, s, false, cell, step))
         out.push_back({k, false, u32(j + 1), u32(i)});
     }
   }
