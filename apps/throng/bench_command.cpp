@@ -117,15 +117,23 @@ int run_bench(const BenchOptions& o) {
       totals.push_back(watch.seconds());
       for (const auto& t : context.times()) stage_times[t.stage].push_back(t.seconds);
     }
-    const double spacing = nav.counts["navigable_area_m2"] > 50000 ? 0.3 : 0.1;
-    const double eroded = navmesh::eroded_area(nav.cells, 0.6, spacing);
+    // The area comparison keeps regions as Recast does (its region_min of 8
+    // x 8 cells of 0.3 m, no share of the largest), so both count the same
+    // islands and roofs; only then are the two areas comparable.
+    navmesh::BakeParams like_recast = o.params;
+    like_recast.min_region_area = 8 * 8 * 0.3 * 0.3;
+    like_recast.min_region_fraction = 0;
+    navmesh::BakeContext quiet;
+    const navmesh::NavMesh all_regions = navmesh::bake(model, like_recast, quiet);
+    const double spacing = all_regions.counts.at("navigable_area_m2") > 50000 ? 0.3 : 0.1;
+    const double eroded = navmesh::eroded_area(all_regions.cells, 0.6, spacing);
     nlohmann::json row = {{"model", m.name},
                           {"path", m.path.string()},
                           {"throng_seconds", median(totals)},
                           {"cells", nav.cells.cells.size()},
                           {"portals", nav.cells.portals.size()},
                           {"counts", nav.counts},
-                          {"eroded_area_m2_r0.6", eroded}};
+                          {"eroded_area_m2_r0.6_recast_regions", eroded}};
     for (const auto& [stage, times] : stage_times) row["stage_seconds"][stage] = median(times);
     RecastRun rc;
     if (recast) {
