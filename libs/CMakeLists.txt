@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(mesh)
 add_subdirectory(navmesh)
+add_subdirectory(planning)
 add_subdirectory(crowd)
 add_subdirectory(scenario)
 add_subdirectory(render)
