@@ -43,40 +43,50 @@ add_test(NAME package.find_package_throng
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.find_package_throng PROPERTIES LABELS package TIMEOUT 300)
 
-# The bake's stages, each tested on its own: every test target compiles just
-# the stage sources it needs, so a stage can be worked on in isolation.
-set(NAVMESH_SRC ${PROJECT_SOURCE_DIR}/libs/navmesh/src)
-set(NAVMESH_COMMON ${NAVMESH_SRC}/bake_params.cpp ${NAVMESH_SRC}/bake_context.cpp)
+# The bake's stages, each tested on its own through the navmesh library.
 function(throng_add_navmesh_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;STAGES;LIBS" ${ARGN})
-  set(stage_sources ${NAVMESH_COMMON})
-  foreach(stage ${ARG_STAGES})
-    list(APPEND stage_sources ${NAVMESH_SRC}/${stage}.cpp)
-  endforeach()
-  throng_add_test(${name} unit SOURCES ${ARG_SOURCES} ${stage_sources} LIBS throng::core throng::mesh ${ARG_LIBS})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libs/navmesh/include ${NAVMESH_SRC}
-                                             ${CMAKE_CURRENT_SOURCE_DIR}/navmesh)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  throng_add_test(${name} unit SOURCES ${ARG_SOURCES} LIBS throng::navmesh throng::mesh ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/navmesh)
 endfunction()
 
 throng_add_navmesh_test(navmesh_slice_tests
   SOURCES navmesh/slice_test.cpp mesh/model_files.cpp
-  STAGES slice
-  LIBS embree TBB::tbb)
+  LIBS TBB::tbb)
 target_include_directories(navmesh_slice_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh)
 target_compile_definitions(navmesh_slice_tests PRIVATE THRONG_ASSET_BUILDING="${PROJECT_SOURCE_DIR}/assets/building.glb")
 throng_add_navmesh_test(navmesh_cdt_tests
-  SOURCES navmesh/navigable_area_test.cpp navmesh/refine_bottlenecks_test.cpp
-  STAGES navigable_area refine_bottlenecks
-  LIBS CGAL::CGAL)
+  SOURCES navmesh/navigable_area_test.cpp navmesh/refine_bottlenecks_test.cpp)
 throng_add_navmesh_test(navmesh_cells_tests
-  SOURCES navmesh/cells_test.cpp
-  STAGES merge_cells)
+  SOURCES navmesh/cells_test.cpp)
 throng_add_navmesh_test(navmesh_tree_tests
-  SOURCES navmesh/topology_test.cpp navmesh/abstraction_test.cpp navmesh/roadmap_test.cpp
-  STAGES topology abstraction roadmap)
+  SOURCES navmesh/topology_test.cpp navmesh/abstraction_test.cpp navmesh/roadmap_test.cpp)
 throng_add_navmesh_test(navmesh_file_tests
-  SOURCES navmesh/navmesh_file_test.cpp
-  STAGES navmesh_file)
+  SOURCES navmesh/navmesh_file_test.cpp)
 throng_add_navmesh_test(navmesh_measure_tests
-  SOURCES navmesh/measure_test.cpp
-  STAGES measure)
+  SOURCES navmesh/measure_test.cpp)
+throng_add_test(navmesh_pipeline_tests unit
+  SOURCES navmesh/pipeline_test.cpp
+  LIBS throng::navmesh)
+add_dependencies(navmesh_pipeline_tests throng-assets)
+target_compile_definitions(navmesh_pipeline_tests PRIVATE THRONG_ASSET_BUILDING="${PROJECT_SOURCE_DIR}/assets/building.glb")
+
+# Planning: each test target compiles the planning sources it needs, so
+# they can be worked on in isolation; models are baked once per program.
+set(PLANNING_SRC ${PROJECT_SOURCE_DIR}/libs/planning/src)
+function(throng_add_planning_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;UNITS" ${ARGN})
+  set(units)
+  foreach(unit ${ARG_UNITS})
+    list(APPEND units ${PLANNING_SRC}/${unit}.cpp)
+  endforeach()
+  throng_add_test(${name} unit SOURCES ${ARG_SOURCES} planning/baked_models.cpp ${units} LIBS throng::navmesh)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libs/planning/include ${PLANNING_SRC}
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/planning)
+  add_dependencies(${name} throng-assets)
+endfunction()
+throng_add_planning_test(planning_locator_tests SOURCES planning/cell_locator_test.cpp UNITS cell_locator)
+throng_add_planning_test(planning_astar_tests
+  SOURCES planning/flat_astar_test.cpp planning/hierarchical_astar_test.cpp
+  UNITS flat_astar hierarchical_astar)
+throng_add_planning_test(planning_corridor_tests SOURCES planning/corridor_test.cpp UNITS corridor)

@@ -13,5 +13,5 @@ cmake --build --preset ci
 ctest --preset ci -j 2
 
 cmake --preset asan
-cmake --build --preset asan --target core_tests mesh_tests crowd_tests render_tests
+cmake --build --preset asan
 ctest --preset asan -L unit -j 2

@@ -8,6 +8,7 @@
 #include "throng/navmesh/topology.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace throng::navmesh {
@@ -25,6 +26,16 @@ void count_segments(const Triangulation& t, double& constrained, double& free_se
       (t.constrained[f][e] ? constrained : free_segments) += 1;
     }
   }
+}
+
+double navigable_area_of(const Triangulation& t) {
+  double area = 0;
+  for (std::size_t f = 0; f < t.size(); ++f)
+    if (t.navigable[f]) {
+      const Vec2& a = t.vertices[t.triangles[f][0]];
+      area += 0.5 * std::abs(cross(t.vertices[t.triangles[f][1]] - a, t.vertices[t.triangles[f][2]] - a));
+    }
+  return area;
 }
 
 void count_results(NavMesh& out, const Topology& topology) {
@@ -96,8 +107,11 @@ NavMesh bake(const mesh::TriangleMesh& mesh, const BakeParams& params, BakeConte
     stages.height = level.height;
     stages.obstacles = level.obstacles;
     stages.cdt = area.cdt;
-    stages.navigable_area_m2 = area.area_m2;
     stages.refined = refine_bottlenecks(area, context);
+    // The area of the mesh as built: merging collinear walls (within
+    // collinear_distance) can move a wall by a hair after the flood measured
+    // area.area_m2, and the cells must add up to what is reported.
+    stages.navigable_area_m2 = navigable_area_of(stages.refined);
     const auto index = static_cast<std::uint32_t>(level_cells.size());
     level_cells.push_back(merge_cells(stages.refined, index, level.height, context));
     out.levels.push_back(std::move(stages));
