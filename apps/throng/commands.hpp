@@ -66,7 +66,18 @@ struct BenchOptions {
 };
 int run_bench(const BenchOptions& options);
 
-// path, run, render: parsed loosely until their issues land.
+struct PathOptions {
+  std::filesystem::path navmesh;
+  std::string from, to;  // "X,Y" or "X,Y,Z"
+  double radius = 0.25;
+  bool json = false;
+  bool flat = false;  // the reference flat A* instead of the hierarchical planner
+  std::optional<std::filesystem::path> png;
+  int png_size = 1600;
+};
+int run_path(const PathOptions& options);
+
+// run, render: parsed loosely until their issues land.
 int run_pending(const std::string& command);
 
 }  // namespace throng::app

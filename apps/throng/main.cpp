@@ -86,7 +86,20 @@ int run(int argc, char** argv) {
   bake_cmd->add_flag("--json", bake.json, "Print the report as JSON on stdout");
 
   std::vector<std::string> ignored;
-  add_pending(app, "path", "Plan a path on a .navmesh between two points", ignored);
+  app::PathOptions path;
+  CLI::App* path_cmd = app.add_subcommand("path", "Plan a path on a .navmesh between two points");
+  path_cmd->add_option("navmesh", path.navmesh, "A baked .navmesh file")->required();
+  path_cmd->add_option("--from", path.from, "Start X,Y[,Z] in metres")->required();
+  path_cmd->add_option("--to", path.to, "Goal X,Y[,Z] in metres")->required();
+  path_cmd->add_option("--radius", path.radius, "Agent radius [m]: narrower portals are closed")
+      ->check(CLI::NonNegativeNumber)
+      ->default_val(0.25);
+  path_cmd->add_flag("--json", path.json, "Print found, length_m, points, portals, expanded_nodes, time_us as JSON");
+  path_cmd->add_flag("--flat", path.flat, "Use the reference flat A* instead of the hierarchical planner");
+  path_cmd->add_option("--png", path.png, "Draw the path over the cells to this PNG");
+  path_cmd->add_option("--size", path.png_size, "Longest side of the picture in pixels")
+      ->check(CLI::Range(16, 16384))
+      ->default_val(1600);
   add_pending(app, "run", "Run a scene: move its crowd and write trajectories and a summary", ignored);
   add_pending(app, "render", "Render a finished run to PNG frames or a video", ignored);
   app::BenchOptions bench;
@@ -118,6 +131,7 @@ int run(int argc, char** argv) {
   if (inspect_cmd->parsed()) return app::run_inspect(inspect);
   if (bake_cmd->parsed()) return app::run_bake(bake);
   if (bench_cmd->parsed()) return app::run_bench(bench);
+  if (path_cmd->parsed()) return app::run_path(path);
   for (CLI::App* sub : app.get_subcommands()) return app::run_pending(sub->get_name());
   return app::exit_bad_usage;
 }

@@ -47,7 +47,7 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, PendingSubcommandsSaySoClearly) {
-  for (const char* sub : {"path", "run", "render"}) {
+  for (const char* sub : {"run", "render"}) {
     const RunResult r = throng({sub, "whatever", "--some-flag", "3"});
     expect_one_error(r, 3, "not available yet");
   }

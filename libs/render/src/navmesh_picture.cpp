@@ -155,4 +155,22 @@ Image draw_navmesh(const navmesh::NavMesh& n, NavmeshStage stage, int max_size) 
   return canvas.finish();
 }
 
+Image draw_navmesh_path(const navmesh::NavMesh& n, std::span<const Vec2> path, const Vec2& start, const Vec2& goal,
+                        std::span<const std::uint32_t> portals, int max_size) {
+  Aabb2 box = bounds_of(n);
+  box.add(start), box.add(goal);
+  if (box.empty()) throw std::invalid_argument("the navmesh is empty");
+  Canvas canvas(box, max_size, background);
+  const auto& m = n.cells;
+  for (const auto& c : m.cells) canvas.fill_polygon(cell_polygon(m, c), navigable_fill);
+  for (const auto& p : m.portals) canvas.line(m.vertices[p.a], m.vertices[p.b], 0.6, thin_edge);
+  draw_cell_walls(canvas, m);
+  for (std::uint32_t p : portals)
+    if (p < m.portals.size()) canvas.line(m.vertices[m.portals[p].a], m.vertices[m.portals[p].b], 2.2, {240, 160, 30, 255});
+  for (std::size_t i = 1; i < path.size(); ++i) canvas.line(path[i - 1], path[i], 2.6, {210, 30, 30, 255});
+  canvas.disc(start, 5, {30, 170, 60, 255});
+  canvas.disc(goal, 5, {210, 30, 30, 255});
+  return canvas.finish();
+}
+
 }  // namespace throng::render
