@@ -90,3 +90,4 @@ throng_add_planning_test(planning_astar_tests
   SOURCES planning/flat_astar_test.cpp planning/hierarchical_astar_test.cpp
   UNITS flat_astar hierarchical_astar)
 throng_add_planning_test(planning_corridor_tests SOURCES planning/corridor_test.cpp UNITS corridor)
+throng_add_planning_test(planning_goal_field_tests SOURCES planning/goal_field_test.cpp UNITS goal_field flat_astar)
