@@ -1,14 +1,378 @@
 #include "throng/planning/hierarchical_astar.hpp"
 
+#include "astar_core.hpp"
+
+#include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace throng::planning {
 
-struct HierarchicalPlanner::State {};
-HierarchicalPlanner::HierarchicalPlanner(const navmesh::NavMesh&) : state_(std::make_unique<State>()) {}
+using detail::LeafStep;
+using detail::none;
+using detail::unreached;
+
+namespace {
+
+// One direction of a stored path of a tree node (an abstract traversal or a
+// leaf cell's straight path), seen from the key point it leaves.
+struct NodeArc {
+  std::uint32_t to = 0;    // key point
+  std::uint32_t node = 0;  // tree node that stores the path
+  std::uint32_t path = 0;  // index into Roadmap::paths
+  bool reversed = false;   // walked to -> from
+  double length = 0;
+};
+
+// Everything the planner derives from the navmesh once; read-only after
+// construction, so it could be shared, but each planner keeps its own.
+struct TreeRoadmap {
+  const navmesh::NavMesh& navmesh;
+  std::vector<double> key_width;
+  // The narrowest portal a stored path crosses strictly between its ends.
+  // The bake searched traversals without knowing the agent (L&D 2004 §3.3
+  // stores one set for everyone), so an agent may use one only if this is
+  // at least its width; the ends are key points checked on their own.
+  std::vector<double> path_interior_width;
+  std::vector<double> node_interior_width;  // min over the node's paths
+  // Arcs grouped by (node, boundary key point): node n's key j-th in its
+  // boundary order owns slot node_first_slot[n] + j, slots are CSR rows.
+  std::vector<std::uint32_t> node_first_slot;  // per node, with a final sentinel
+  std::vector<std::uint32_t> slot_first_arc;   // per slot, with a final sentinel
+  std::vector<NodeArc> arcs;
+  std::vector<std::uint32_t> component;  // per cell: connected part, ignoring widths
+
+  explicit TreeRoadmap(const navmesh::NavMesh& mesh);
+  std::uint32_t slot(std::uint32_t node, std::uint32_t key) const;
+
+ private:
+  void compute_interior_widths();
+  void build_arcs();
+  void find_components();
+};
+
+TreeRoadmap::TreeRoadmap(const navmesh::NavMesh& mesh) : navmesh(mesh), key_width(detail::key_widths(mesh)) {
+  const navmesh::AbstractionTree& tree = mesh.tree;
+  const navmesh::Roadmap& roadmap = mesh.roadmap;
+  if (roadmap.node_first_path.size() != tree.nodes.size() + 1 || roadmap.node_has_paths.size() != tree.nodes.size())
+    throw std::invalid_argument("HierarchicalPlanner: the roadmap does not match the abstraction tree");
+  for (const navmesh::AbstractNode& node : tree.nodes)
+    if (!std::is_sorted(node.boundary_portals.begin(), node.boundary_portals.end()))
+      throw std::invalid_argument("HierarchicalPlanner: boundary portals must be sorted");
+  compute_interior_widths();
+  build_arcs();
+  find_components();
+}
+
+// Children's paths come before their parents' (the bake stores them in node
+// order, children first), so one pass in path order sees every part ready.
+void TreeRoadmap::compute_interior_widths() {
+  const navmesh::Roadmap& roadmap = navmesh.roadmap;
+  path_interior_width.assign(roadmap.paths.size(), unreached);
+  for (std::size_t i = 0; i < roadmap.paths.size(); ++i) {
+    const navmesh::RoadmapPath& path = roadmap.paths[i];
+    double narrowest = unreached;
+    for (std::uint32_t j = 0; j < path.part_count; ++j) {
+      const navmesh::PathRef& part = roadmap.parts[path.first_part + j];
+      narrowest = std::min(narrowest, path_interior_width[part.path]);
+      if (j == 0) continue;
+      // The joint between two parts: a key point the agent walks through.
+      const navmesh::RoadmapPath& child = roadmap.paths[part.path];
+      narrowest = std::min(narrowest, key_width[part.reversed ? child.to : child.from]);
+    }
+    path_interior_width[i] = narrowest;
+  }
+  node_interior_width.assign(navmesh.tree.nodes.size(), unreached);
+  for (std::size_t n = 0; n < navmesh.tree.nodes.size(); ++n)
+    for (std::uint32_t i = roadmap.node_first_path[n]; i < roadmap.node_first_path[n + 1]; ++i)
+      node_interior_width[n] = std::min(node_interior_width[n], path_interior_width[i]);
+}
+
+std::uint32_t TreeRoadmap::slot(std::uint32_t node, std::uint32_t key) const {
+  const std::vector<std::uint32_t>& portals = navmesh.tree.nodes[node].boundary_portals;
+  const std::uint32_t k = navmesh.roadmap.keys_per_portal;
+  const auto position = std::lower_bound(portals.begin(), portals.end(), key / k) - portals.begin();
+  return node_first_slot[node] + static_cast<std::uint32_t>(position) * k + key % k;
+}
+
+void TreeRoadmap::build_arcs() {
+  const navmesh::AbstractionTree& tree = navmesh.tree;
+  const navmesh::Roadmap& roadmap = navmesh.roadmap;
+  const std::uint32_t k = roadmap.keys_per_portal;
+  node_first_slot.assign(tree.nodes.size() + 1, 0);
+  for (std::size_t n = 0; n < tree.nodes.size(); ++n)
+    node_first_slot[n + 1] = node_first_slot[n] +
+                             (roadmap.node_has_paths[n] ? static_cast<std::uint32_t>(tree.nodes[n].boundary_portals.size()) * k : 0);
+  slot_first_arc.assign(node_first_slot.back() + 1, 0);
+  const auto for_each_stored_path = [&](auto&& visit) {
+    for (std::uint32_t n = 0; n < tree.nodes.size(); ++n)
+      if (roadmap.node_has_paths[n])
+        for (std::uint32_t i = roadmap.node_first_path[n]; i < roadmap.node_first_path[n + 1]; ++i) visit(n, i);
+  };
+  for_each_stored_path([&](std::uint32_t n, std::uint32_t i) {
+    ++slot_first_arc[slot(n, roadmap.paths[i].from) + 1];
+    ++slot_first_arc[slot(n, roadmap.paths[i].to) + 1];
+  });
+  for (std::size_t s = 0; s + 1 < slot_first_arc.size(); ++s) slot_first_arc[s + 1] += slot_first_arc[s];
+  arcs.resize(slot_first_arc.back());
+  std::vector<std::uint32_t> fill(slot_first_arc.begin(), slot_first_arc.end() - 1);
+  for_each_stored_path([&](std::uint32_t n, std::uint32_t i) {
+    const navmesh::RoadmapPath& path = roadmap.paths[i];
+    arcs[fill[slot(n, path.from)]++] = {path.to, n, i, false, path.length};
+    arcs[fill[slot(n, path.to)]++] = {path.from, n, i, true, path.length};
+  });
+}
+
+// Union-find over the portals: a query between two parts fails at once
+// instead of searching the whole part it starts in.
+void TreeRoadmap::find_components() {
+  component.resize(navmesh.cells.cells.size());
+  for (std::uint32_t c = 0; c < component.size(); ++c) component[c] = c;
+  const auto find = [this](std::uint32_t c) {
+    while (component[c] != c) c = component[c] = component[component[c]];
+    return c;
+  };
+  for (const navmesh::Portal& portal : navmesh.cells.portals) {
+    const std::uint32_t a = find(portal.cells[0]), b = find(portal.cells[1]);
+    if (a != b) component[std::max(a, b)] = std::min(a, b);
+  }
+  for (std::uint32_t c = 0; c < component.size(); ++c) component[c] = find(c);
+}
+
+// Per-node marks of one query, forgotten in O(1) by bumping a stamp.
+class NodeMarks {
+ public:
+  void begin(std::size_t count) {
+    if (stamp_.size() < count) {
+      stamp_.resize(count, 0);
+      value_.resize(count, 0);
+    }
+    if (++current_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      current_ = 1;
+    }
+  }
+  void set(std::uint32_t node, std::uint32_t value) {
+    stamp_[node] = current_;
+    value_[node] = value;
+  }
+  bool has(std::uint32_t node) const { return stamp_[node] == current_; }
+  std::uint32_t get(std::uint32_t node) const { return has(node) ? value_[node] : 0; }
+
+ private:
+  std::vector<std::uint32_t> stamp_, value_;
+  std::uint32_t current_ = 0;
+};
+
+constexpr std::uint32_t holds_start = 1, holds_goal = 2;
+
+// The per-thread scratch of the queries: nothing here survives a query's
+// meaning, only its capacity.
+struct QueryScratch {
+  NodeMarks ancestors;  // holds_start | holds_goal per node
+  NodeMarks kept;       // nodes of the kept set (L&D 2004 §3.3, S_result)
+  NodeMarks owner;      // per cell: the kept node holding it, cached (value none: outside the scope)
+  std::vector<std::uint32_t> stack;
+  detail::SearchScratch search;
+  std::vector<std::uint32_t> edges;  // found path, goal first: nodes whose `via` to expand
+  std::vector<LeafStep> steps;
+};
+
+// The planning graph of the kept set: key points [0, K), the start (K), the
+// goal (K + 1). An arc's `via` indexes TreeRoadmap::arcs, or is none for
+// the straight segments from the start and to the goal.
+class KeptGraph {
+ public:
+  KeptGraph(const TreeRoadmap& roadmap, QueryScratch& scratch, const PathRequest& request)
+      : roadmap_(roadmap),
+        scratch_(scratch),
+        request_(request),
+        min_width_(2 * request.radius),
+        start_(static_cast<std::uint32_t>(roadmap.key_width.size())),
+        goal_(start_ + 1) {}
+
+  std::uint32_t start() const { return start_; }
+  std::uint32_t goal() const { return goal_; }
+  std::size_t node_count() const { return goal_ + 1; }
+
+  Vec2 position(std::uint32_t node) const {
+    if (node == start_) return request_.start;
+    if (node == goal_) return request_.goal;
+    return roadmap_.navmesh.roadmap.key_points[node].position;
+  }
+
+  template <class Emit>
+  void for_each_arc(std::uint32_t node, Emit&& emit) {
+    if (node == start_) {
+      emit_start_keys(emit);
+      return;
+    }
+    const auto& cells = roadmap_.navmesh.cells.portals[roadmap_.navmesh.roadmap.key_points[node].portal].cells;
+    const std::uint32_t first = owner(cells[0]);
+    emit_node_arcs(first, node, emit);
+    if (const std::uint32_t second = owner(cells[1]); second != first) emit_node_arcs(second, node, emit);
+    if (cells[0] == request_.goal_cell || cells[1] == request_.goal_cell)
+      emit(goal_, (request_.goal - position(node)).norm(), none);
+  }
+
+ private:
+  bool open(std::uint32_t key) const { return roadmap_.key_width[key] >= min_width_; }
+
+  // The kept node holding `cell`: its lowest ancestor in the kept set, or
+  // none when the cell lies outside the search's scope.
+  std::uint32_t owner(std::uint32_t cell) {
+    if (scratch_.owner.has(cell)) return scratch_.owner.get(cell);
+    std::uint32_t node = cell;
+    while (node != none && !scratch_.kept.has(node)) node = roadmap_.navmesh.tree.nodes[node].parent;
+    scratch_.owner.set(cell, node);
+    return node;
+  }
+
+  template <class Emit>
+  void emit_node_arcs(std::uint32_t node, std::uint32_t key, Emit& emit) const {
+    if (node == none) return;
+    const std::uint32_t slot = roadmap_.slot(node, key);
+    for (std::uint32_t a = roadmap_.slot_first_arc[slot]; a < roadmap_.slot_first_arc[slot + 1]; ++a) {
+      const NodeArc& arc = roadmap_.arcs[a];
+      if (open(arc.to) && roadmap_.path_interior_width[arc.path] >= min_width_) emit(arc.to, arc.length, a);
+    }
+  }
+
+  // L&D 2004 §3.3: the start joins the key points on its cell's boundary.
+  template <class Emit>
+  void emit_start_keys(Emit& emit) const {
+    const std::uint32_t k = roadmap_.navmesh.roadmap.keys_per_portal;
+    for (std::uint32_t portal : roadmap_.navmesh.tree.nodes[request_.start_cell].boundary_portals)
+      for (std::uint32_t key = portal * k; key < portal * k + k; ++key)
+        if (open(key)) emit(key, (position(key) - request_.start).norm(), none);
+  }
+
+  const TreeRoadmap& roadmap_;
+  QueryScratch& scratch_;
+  const PathRequest& request_;
+  double min_width_;
+  std::uint32_t start_, goal_;
+};
+
+}  // namespace
+
+struct HierarchicalPlanner::State {
+  TreeRoadmap roadmap;
+  QueryScratch scratch;
+
+  explicit State(const navmesh::NavMesh& navmesh) : roadmap(navmesh) {}
+
+  std::uint32_t mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell);
+  void select_kept(std::uint32_t scope, double min_width);
+  bool search(std::uint32_t scope, const PathRequest& request, PathResult& result);
+  void expand(std::uint32_t node, std::uint32_t path, bool reversed);
+  void collect_steps(const KeptGraph& graph, const PathRequest& request);
+};
+
+// Marks every node holding the start or the goal cell and returns C_top, the
+// lowest node holding both (L&D 2004 §3.3).
+std::uint32_t HierarchicalPlanner::State::mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell) {
+  const auto& nodes = roadmap.navmesh.tree.nodes;
+  scratch.ancestors.begin(nodes.size());
+  for (std::uint32_t n = start_cell; n != none; n = nodes[n].parent) scratch.ancestors.set(n, holds_start);
+  std::uint32_t top = none;
+  for (std::uint32_t n = goal_cell; n != none; n = nodes[n].parent) {
+    const std::uint32_t marks = scratch.ancestors.get(n) | holds_goal;
+    scratch.ancestors.set(n, marks);
+    if (top == none && (marks & holds_start)) top = n;
+  }
+  return top;
+}
+
+// L&D 2004 §3.3, the descent from the scope: a node is split into its
+// children when it holds the start or the goal cell (but is not that cell),
+// when the bake stored no traversals for it, or when one of its traversals
+// crosses a portal too narrow for this agent (then a wider way through it,
+// which the stored shortest traversal hides, is still found among its
+// children). Every other node is kept whole.
+void HierarchicalPlanner::State::select_kept(std::uint32_t scope, double min_width) {
+  const auto& tree = roadmap.navmesh.tree;
+  scratch.kept.begin(tree.nodes.size());
+  scratch.owner.begin(tree.leaf_count);
+  scratch.stack.assign(1, scope);
+  while (!scratch.stack.empty()) {
+    const std::uint32_t node = scratch.stack.back();
+    scratch.stack.pop_back();
+    const bool split = node >= tree.leaf_count &&
+                       (scratch.ancestors.has(node) || !roadmap.navmesh.roadmap.node_has_paths[node] ||
+                        roadmap.node_interior_width[node] < min_width);
+    if (!split) {
+      scratch.kept.set(node, 1);
+      continue;
+    }
+    const auto& children = tree.nodes[node].children;
+    scratch.stack.insert(scratch.stack.end(), children.rbegin(), children.rend());
+  }
+}
+
+// Materialises a stored path through its references, down to the straight
+// paths of the leaf cells (L&D 2004 §3.3).
+void HierarchicalPlanner::State::expand(std::uint32_t node, std::uint32_t path, bool reversed) {
+  const navmesh::Roadmap& map = roadmap.navmesh.roadmap;
+  const navmesh::RoadmapPath& stored = map.paths[path];
+  if (node < roadmap.navmesh.tree.leaf_count) {
+    scratch.steps.push_back({node, reversed ? stored.from : stored.to});
+    return;
+  }
+  for (std::uint32_t i = 0; i < stored.part_count; ++i) {
+    const navmesh::PathRef& part = map.parts[stored.first_part + (reversed ? stored.part_count - 1 - i : i)];
+    expand(part.node, part.path, part.reversed != reversed);
+  }
+}
+
+void HierarchicalPlanner::State::collect_steps(const KeptGraph& graph, const PathRequest& request) {
+  scratch.edges.clear();
+  for (std::uint32_t n = graph.goal(); n != graph.start(); n = scratch.search.parent(n)) scratch.edges.push_back(n);
+  scratch.steps.clear();
+  for (auto it = scratch.edges.rbegin(); it != scratch.edges.rend(); ++it) {
+    const std::uint32_t via = scratch.search.via(*it);
+    if (via == none) {  // the straight segment out of the start cell or into the goal cell
+      const bool to_goal = *it == graph.goal();
+      scratch.steps.push_back({to_goal ? request.goal_cell : request.start_cell, to_goal ? none : *it});
+      continue;
+    }
+    const NodeArc& arc = roadmap.arcs[via];
+    expand(arc.node, arc.path, arc.reversed);
+  }
+}
+
+bool HierarchicalPlanner::State::search(std::uint32_t scope, const PathRequest& request, PathResult& result) {
+  select_kept(scope, 2 * request.radius);
+  KeptGraph graph(roadmap, scratch, request);
+  scratch.search.begin(graph.node_count());
+  if (!detail::run_astar(graph, scratch.search, graph.start(), graph.goal(), result.expanded_nodes)) return false;
+  collect_steps(graph, request);
+  detail::assemble_path(roadmap.navmesh, request, scratch.steps, result);
+  return true;
+}
+
+HierarchicalPlanner::HierarchicalPlanner(const navmesh::NavMesh& navmesh) : state_(std::make_unique<State>(navmesh)) {}
 HierarchicalPlanner::~HierarchicalPlanner() = default;
 HierarchicalPlanner::HierarchicalPlanner(HierarchicalPlanner&&) noexcept = default;
 HierarchicalPlanner& HierarchicalPlanner::operator=(HierarchicalPlanner&&) noexcept = default;
-PathResult HierarchicalPlanner::find_path(const PathRequest&) { throw std::logic_error("find_path: not implemented yet"); }
+
+// The paper searches inside C_top only. A way around, outside C_top, can be
+// the only one wide enough for this agent; when the search inside C_top
+// fails, it runs once more from the root, whose kept set covers everything,
+// so that a path is found whenever one exists.
+PathResult HierarchicalPlanner::find_path(const PathRequest& request) {
+  if (request.start_cell == request.goal_cell) return detail::direct_path(request);
+  State& state = *state_;
+  PathResult result;
+  if (state.roadmap.component[request.start_cell] != state.roadmap.component[request.goal_cell]) return result;
+  const std::uint32_t top = state.mark_ancestors(request.start_cell, request.goal_cell);
+  if (top == none) return result;
+  if (state.search(top, request, result)) return result;
+  std::uint32_t root = top;
+  while (state.roadmap.navmesh.tree.nodes[root].parent != none) root = state.roadmap.navmesh.tree.nodes[root].parent;
+  if (root != top) state.search(root, request, result);
+  return result;
+}
 
 }  // namespace throng::planning
