@@ -40,9 +40,15 @@ CellPoint random_cell_point(const navmesh::NavMesh& n, Rng& rng) {
   // Cell by area (cumulative areas, binary search), then a fan triangle of
   // the cell by area, then a uniform point in the triangle, pulled 1e-9
   // towards its centroid so it is strictly inside.
+  // Cached per mesh; a mesh built at the address of a destroyed one is told
+  // apart by its cell array and count.
   static thread_local const navmesh::NavMesh* cached = nullptr;
+  static thread_local const navmesh::ConvexCell* cached_cells = nullptr;
+  static thread_local std::size_t cached_count = 0;
   static thread_local std::vector<double> cumulative;
-  if (cached != &n) {
+  if (cached != &n || cached_cells != n.cells.cells.data() || cached_count != n.cells.cells.size()) {
+    cached_cells = n.cells.cells.data();
+    cached_count = n.cells.cells.size();
     cumulative.clear();
     double total = 0;
     for (const auto& c : n.cells.cells) cumulative.push_back(total += c.area);

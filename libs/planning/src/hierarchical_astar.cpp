@@ -30,12 +30,19 @@ struct NodeArc {
 struct TreeRoadmap {
   const navmesh::NavMesh& navmesh;
   std::vector<double> key_width;
-  // The narrowest portal a stored path crosses strictly between its ends.
-  // The bake searched traversals without knowing the agent (L&D 2004 §3.3
-  // stores one set for everyone), so an agent may use one only if this is
-  // at least its width; the ends are key points checked on their own.
-  std::vector<double> path_interior_width;
-  std::vector<double> node_interior_width;  // min over the node's paths
+  // What the descent asks of every node it climbs through, packed for the
+  // cache: a climb from a cell touches one entry per level.
+  struct NodeInfo {
+    // The narrowest portal any of the node's stored paths crosses strictly
+    // between its ends. The bake searched traversals without knowing the
+    // agent (L&D 2004 §3.3 stores one set for everyone): a node is kept
+    // whole only for agents this narrow; the ends are key points, checked
+    // on their own.
+    double interior_width = unreached;
+    std::uint32_t parent = none;
+    bool has_paths = true;  // Roadmap::node_has_paths
+  };
+  std::vector<NodeInfo> node_info;
   // Arcs grouped by (node, boundary key point): node n's key j-th in its
   // boundary order owns slot node_first_slot[n] + j, slots are CSR rows.
   std::vector<std::uint32_t> node_first_slot;  // per node, with a final sentinel
@@ -47,7 +54,7 @@ struct TreeRoadmap {
   std::uint32_t slot(std::uint32_t node, std::uint32_t key) const;
 
  private:
-  void compute_interior_widths();
+  void describe_nodes();
   void build_arcs();
   void find_components();
 };
@@ -60,16 +67,17 @@ TreeRoadmap::TreeRoadmap(const navmesh::NavMesh& mesh) : navmesh(mesh), key_widt
   for (const navmesh::AbstractNode& node : tree.nodes)
     if (!std::is_sorted(node.boundary_portals.begin(), node.boundary_portals.end()))
       throw std::invalid_argument("HierarchicalPlanner: boundary portals must be sorted");
-  compute_interior_widths();
+  describe_nodes();
   build_arcs();
   find_components();
 }
 
-// Children's paths come before their parents' (the bake stores them in node
-// order, children first), so one pass in path order sees every part ready.
-void TreeRoadmap::compute_interior_widths() {
+// The interior width of every stored path, expanded once through its
+// references. Children's paths come before their parents' (the bake stores
+// them in node order, children first), so one pass sees every part ready.
+void TreeRoadmap::describe_nodes() {
   const navmesh::Roadmap& roadmap = navmesh.roadmap;
-  path_interior_width.assign(roadmap.paths.size(), unreached);
+  std::vector<double> path_interior_width(roadmap.paths.size(), unreached);
   for (std::size_t i = 0; i < roadmap.paths.size(); ++i) {
     const navmesh::RoadmapPath& path = roadmap.paths[i];
     double narrowest = unreached;
@@ -83,10 +91,14 @@ void TreeRoadmap::compute_interior_widths() {
     }
     path_interior_width[i] = narrowest;
   }
-  node_interior_width.assign(navmesh.tree.nodes.size(), unreached);
-  for (std::size_t n = 0; n < navmesh.tree.nodes.size(); ++n)
+  node_info.resize(navmesh.tree.nodes.size());
+  for (std::size_t n = 0; n < navmesh.tree.nodes.size(); ++n) {
+    NodeInfo& info = node_info[n];
+    info.parent = navmesh.tree.nodes[n].parent;
+    info.has_paths = roadmap.node_has_paths[n] != 0;
     for (std::uint32_t i = roadmap.node_first_path[n]; i < roadmap.node_first_path[n + 1]; ++i)
-      node_interior_width[n] = std::min(node_interior_width[n], path_interior_width[i]);
+      info.interior_width = std::min(info.interior_width, path_interior_width[i]);
+  }
 }
 
 std::uint32_t TreeRoadmap::slot(std::uint32_t node, std::uint32_t key) const {
@@ -171,12 +183,57 @@ constexpr std::uint32_t holds_start = 1, holds_goal = 2;
 // meaning, only its capacity.
 struct QueryScratch {
   NodeMarks ancestors;  // holds_start | holds_goal per node
-  NodeMarks kept;       // nodes of the kept set (L&D 2004 §3.3, S_result)
-  NodeMarks owner;      // per cell: the kept node holding it, cached (value none: outside the scope)
-  std::vector<std::uint32_t> stack;
+  NodeMarks owner;      // per cell: the kept node holding it, cached
   detail::SearchScratch search;
   std::vector<std::uint32_t> edges;  // found path, goal first: nodes whose `via` to expand
   std::vector<LeafStep> steps;
+};
+
+// The kept set of L&D 2004 §3.3 (S_result), decided cell by cell. The
+// descent splits a node into its children when it holds the start or the
+// goal cell (but is not that cell), when the bake stored no traversals for
+// it, or when one of its traversals crosses a portal too narrow for this
+// agent (a wider way through it, which the stored shortest traversal hides,
+// is then found among its children). Every other node it reaches is kept
+// whole.
+//
+// The paper descends from C_top, the lowest node holding both cells; this
+// descends from the root. The nodes above C_top hold both cells, so they are
+// split anyway, and their other children join the graph whole: a few coarse
+// nodes that carry the ways around C_top. Measured on the scene models,
+// C_top alone gave paths 2.7 % (city) to 22 % (building) longer than the
+// optimum on average, and needed a second search whenever the only way wide
+// enough left C_top; from the root the answer is the flat optimum (a flat
+// path splits into runs inside kept nodes, each no shorter than the stored
+// traversal it can be replaced by), with fewer expanded nodes.
+class KeptSet {
+ public:
+  KeptSet(const TreeRoadmap& roadmap, QueryScratch& scratch, double min_width)
+      : roadmap_(roadmap), scratch_(scratch), min_width_(min_width) {
+    scratch_.owner.begin(roadmap.navmesh.tree.leaf_count);
+  }
+
+  // The kept node holding `cell`: the highest node on the way up from the
+  // cell at which the descent stops. Found lazily, for the cells the search
+  // reaches only, so a query never walks the whole tree. Holding the start
+  // or the goal, and having no stored paths, both pass from a node to its
+  // parent: the climb ends at the first such node.
+  std::uint32_t owner(std::uint32_t cell) {
+    if (scratch_.owner.has(cell)) return scratch_.owner.get(cell);
+    std::uint32_t owner = cell;
+    for (std::uint32_t node = roadmap_.node_info[cell].parent; node != none; node = roadmap_.node_info[node].parent) {
+      const TreeRoadmap::NodeInfo& info = roadmap_.node_info[node];
+      if (!info.has_paths || scratch_.ancestors.has(node)) break;
+      if (info.interior_width >= min_width_) owner = node;
+    }
+    scratch_.owner.set(cell, owner);
+    return owner;
+  }
+
+ private:
+  const TreeRoadmap& roadmap_;
+  QueryScratch& scratch_;
+  double min_width_;
 };
 
 // The planning graph of the kept set: key points [0, K), the start (K), the
@@ -184,9 +241,9 @@ struct QueryScratch {
 // the straight segments from the start and to the goal.
 class KeptGraph {
  public:
-  KeptGraph(const TreeRoadmap& roadmap, QueryScratch& scratch, const PathRequest& request)
+  KeptGraph(const TreeRoadmap& roadmap, KeptSet& kept, const PathRequest& request)
       : roadmap_(roadmap),
-        scratch_(scratch),
+        kept_(kept),
         request_(request),
         min_width_(2 * request.radius),
         start_(static_cast<std::uint32_t>(roadmap.key_width.size())),
@@ -209,9 +266,9 @@ class KeptGraph {
       return;
     }
     const auto& cells = roadmap_.navmesh.cells.portals[roadmap_.navmesh.roadmap.key_points[node].portal].cells;
-    const std::uint32_t first = owner(cells[0]);
+    const std::uint32_t first = kept_.owner(cells[0]);
     emit_node_arcs(first, node, emit);
-    if (const std::uint32_t second = owner(cells[1]); second != first) emit_node_arcs(second, node, emit);
+    if (const std::uint32_t second = kept_.owner(cells[1]); second != first) emit_node_arcs(second, node, emit);
     if (cells[0] == request_.goal_cell || cells[1] == request_.goal_cell)
       emit(goal_, (request_.goal - position(node)).norm(), none);
   }
@@ -219,23 +276,14 @@ class KeptGraph {
  private:
   bool open(std::uint32_t key) const { return roadmap_.key_width[key] >= min_width_; }
 
-  // The kept node holding `cell`: its lowest ancestor in the kept set, or
-  // none when the cell lies outside the search's scope.
-  std::uint32_t owner(std::uint32_t cell) {
-    if (scratch_.owner.has(cell)) return scratch_.owner.get(cell);
-    std::uint32_t node = cell;
-    while (node != none && !scratch_.kept.has(node)) node = roadmap_.navmesh.tree.nodes[node].parent;
-    scratch_.owner.set(cell, node);
-    return node;
-  }
-
   template <class Emit>
   void emit_node_arcs(std::uint32_t node, std::uint32_t key, Emit& emit) const {
-    if (node == none) return;
     const std::uint32_t slot = roadmap_.slot(node, key);
     for (std::uint32_t a = roadmap_.slot_first_arc[slot]; a < roadmap_.slot_first_arc[slot + 1]; ++a) {
       const NodeArc& arc = roadmap_.arcs[a];
-      if (open(arc.to) && roadmap_.path_interior_width[arc.path] >= min_width_) emit(arc.to, arc.length, a);
+      // The owner's traversals are all wide enough (KeptSet splits the
+      // others); only the far end's portal is left to check.
+      if (open(arc.to)) emit(arc.to, arc.length, a);
     }
   }
 
@@ -249,7 +297,7 @@ class KeptGraph {
   }
 
   const TreeRoadmap& roadmap_;
-  QueryScratch& scratch_;
+  KeptSet& kept_;
   const PathRequest& request_;
   double min_width_;
   std::uint32_t start_, goal_;
@@ -263,52 +311,20 @@ struct HierarchicalPlanner::State {
 
   explicit State(const navmesh::NavMesh& navmesh) : roadmap(navmesh) {}
 
-  std::uint32_t mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell);
-  void select_kept(std::uint32_t scope, double min_width);
-  bool search(std::uint32_t scope, const PathRequest& request, PathResult& result);
+  void mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell);
+  bool search(const PathRequest& request, PathResult& result);
   void expand(std::uint32_t node, std::uint32_t path, bool reversed);
   void collect_steps(const KeptGraph& graph, const PathRequest& request);
 };
 
-// Marks every node holding the start or the goal cell and returns C_top, the
-// lowest node holding both (L&D 2004 §3.3).
-std::uint32_t HierarchicalPlanner::State::mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell) {
-  const auto& nodes = roadmap.navmesh.tree.nodes;
-  scratch.ancestors.begin(nodes.size());
-  for (std::uint32_t n = start_cell; n != none; n = nodes[n].parent) scratch.ancestors.set(n, holds_start);
-  std::uint32_t top = none;
-  for (std::uint32_t n = goal_cell; n != none; n = nodes[n].parent) {
-    const std::uint32_t marks = scratch.ancestors.get(n) | holds_goal;
-    scratch.ancestors.set(n, marks);
-    if (top == none && (marks & holds_start)) top = n;
-  }
-  return top;
-}
-
-// L&D 2004 §3.3, the descent from the scope: a node is split into its
-// children when it holds the start or the goal cell (but is not that cell),
-// when the bake stored no traversals for it, or when one of its traversals
-// crosses a portal too narrow for this agent (then a wider way through it,
-// which the stored shortest traversal hides, is still found among its
-// children). Every other node is kept whole.
-void HierarchicalPlanner::State::select_kept(std::uint32_t scope, double min_width) {
-  const auto& tree = roadmap.navmesh.tree;
-  scratch.kept.begin(tree.nodes.size());
-  scratch.owner.begin(tree.leaf_count);
-  scratch.stack.assign(1, scope);
-  while (!scratch.stack.empty()) {
-    const std::uint32_t node = scratch.stack.back();
-    scratch.stack.pop_back();
-    const bool split = node >= tree.leaf_count &&
-                       (scratch.ancestors.has(node) || !roadmap.navmesh.roadmap.node_has_paths[node] ||
-                        roadmap.node_interior_width[node] < min_width);
-    if (!split) {
-      scratch.kept.set(node, 1);
-      continue;
-    }
-    const auto& children = tree.nodes[node].children;
-    scratch.stack.insert(scratch.stack.end(), children.rbegin(), children.rend());
-  }
+// Marks every node holding the start or the goal cell: the nodes the
+// descent of L&D 2004 §3.3 splits whatever their stored paths.
+void HierarchicalPlanner::State::mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell) {
+  const auto& info = roadmap.node_info;
+  scratch.ancestors.begin(info.size());
+  for (std::uint32_t n = start_cell; n != none; n = info[n].parent) scratch.ancestors.set(n, holds_start);
+  for (std::uint32_t n = goal_cell; n != none; n = info[n].parent)
+    scratch.ancestors.set(n, scratch.ancestors.get(n) | holds_goal);
 }
 
 // Materialises a stored path through its references, down to the straight
@@ -342,9 +358,10 @@ void HierarchicalPlanner::State::collect_steps(const KeptGraph& graph, const Pat
   }
 }
 
-bool HierarchicalPlanner::State::search(std::uint32_t scope, const PathRequest& request, PathResult& result) {
-  select_kept(scope, 2 * request.radius);
-  KeptGraph graph(roadmap, scratch, request);
+bool HierarchicalPlanner::State::search(const PathRequest& request, PathResult& result) {
+  mark_ancestors(request.start_cell, request.goal_cell);
+  KeptSet kept(roadmap, scratch, 2 * request.radius);
+  KeptGraph graph(roadmap, kept, request);
   scratch.search.begin(graph.node_count());
   if (!detail::run_astar(graph, scratch.search, graph.start(), graph.goal(), result.expanded_nodes)) return false;
   collect_steps(graph, request);
@@ -357,21 +374,12 @@ HierarchicalPlanner::~HierarchicalPlanner() = default;
 HierarchicalPlanner::HierarchicalPlanner(HierarchicalPlanner&&) noexcept = default;
 HierarchicalPlanner& HierarchicalPlanner::operator=(HierarchicalPlanner&&) noexcept = default;
 
-// The paper searches inside C_top only. A way around, outside C_top, can be
-// the only one wide enough for this agent; when the search inside C_top
-// fails, it runs once more from the root, whose kept set covers everything,
-// so that a path is found whenever one exists.
 PathResult HierarchicalPlanner::find_path(const PathRequest& request) {
   if (request.start_cell == request.goal_cell) return detail::direct_path(request);
   State& state = *state_;
   PathResult result;
   if (state.roadmap.component[request.start_cell] != state.roadmap.component[request.goal_cell]) return result;
-  const std::uint32_t top = state.mark_ancestors(request.start_cell, request.goal_cell);
-  if (top == none) return result;
-  if (state.search(top, request, result)) return result;
-  std::uint32_t root = top;
-  while (state.roadmap.navmesh.tree.nodes[root].parent != none) root = state.roadmap.navmesh.tree.nodes[root].parent;
-  if (root != top) state.search(root, request, result);
+  state.search(request, result);
   return result;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // Hierarchical path planning over the abstraction tree (L&D 2004 §3.3,
-// issue 4 item 2). From the lowest node holding both the start and the goal
-// cell, descend: split every node that holds the start or the goal cell (but
-// is not it), and every node whose traversals the bake did not store
-// (Roadmap::node_has_paths), keep the others whole. The kept nodes'
+// issue 4 item 2). Descend from the root: split every node that holds the
+// start or the goal cell (but is not it), every node whose traversals the
+// bake did not store (Roadmap::node_has_paths) and every node with a stored
+// traversal narrower than the agent; keep the others whole. (The paper
+// descends from C_top, the lowest node holding both cells; the shortest way
+// often leaves C_top — measured: 2-22 % longer on average, up to 10x in the
+// worst case — and the nodes above C_top hold both cells anyway, so starting
+// at the root only adds their other children, whole, as ways around.) The kept nodes'
 // precomputed paths between their boundary key points form a small graph;
 // start and goal join the key points of their cells; A* over it; the
 // abstract paths are then expanded, through the stored references, into the
