@@ -97,22 +97,38 @@ std::vector<FunnelTurn> funnel_turns(const Vec2& start, const Vec2& goal, std::s
       }
     }
   }
+  // The goal stands for portal n and may be recorded as a turn: not a corner.
+  std::erase_if(turns, [n](const FunnelTurn& t) { return t.portal >= n; });
   return turns;
 }
 
 // ---------------------------------------------------------------------------
 // The path of a disc: tangents between discs of radius `radius` around the
 // corners it turns at. A corner on the walker's left is passed on its right,
-// turning counter-clockwise around it. Only portal ends are known here, and
-// cells are convex, so the portal ends are the only corners the corridor
-// has (its boundary between two portal ends bulges outwards).
+// turning counter-clockwise around it. Only portal ends are known here.
+// Between the first and the last cell that is enough: cells are convex, so
+// a cell's boundary between two consecutive portal ends bulges outwards and
+// the portal ends are the only corners the path can bend around. The start
+// and goal cells are only partly known (a Corridor carries no cell walls): a
+// wall of theirs that ends at no portal of the corridor can come closer than
+// the radius.
 
 struct Disc {
   Vec2 centre;
+  Side side = Side::left;
   double signed_radius = 0;  // +r left corner, -r right corner, 0 a point the path must pass
   long first = 0, last = 0;  // the portals (indices into the corridor) whose end it is
   bool pinned = false;       // start, goal, middle of a narrow portal: never removed
 };
+
+double sign_of(Side side) { return side == Side::left ? 1.0 : -1.0; }
+
+Disc corner_disc(const CorridorPortal& p, std::size_t index, Side side, double radius) {
+  const auto j = static_cast<long>(index);
+  return {side == Side::left ? p.left : p.right, side, sign_of(side) * radius, j, j, false};
+}
+
+Disc pinned_disc(const Vec2& at, long index) { return {at, Side::left, 0, index, index, true}; }
 
 struct Leg {
   Vec2 from, to;
@@ -156,7 +172,7 @@ std::optional<std::size_t> wrong_turn(const std::vector<Disc>& discs, const std:
     const Vec2 in = legs[k - 1].to - legs[k - 1].from, out = legs[k].to - legs[k].from;
     const double scale = in.norm() * out.norm();
     if (scale <= 0) continue;
-    const double turn = (discs[k].signed_radius > 0 ? 1.0 : -1.0) * cross(in, out) / scale;
+    const double turn = sign_of(discs[k].side) * cross(in, out) / scale;
     if (turn < -1e-9 && turn < worst_value) worst_value = turn, worst = k;
   }
   return worst;
@@ -187,16 +203,14 @@ struct Intruder {
   Disc disc;
 };
 
-bool same_corner(const Disc& a, const Disc& b) {
-  return a.centre == b.centre && (a.signed_radius > 0) == (b.signed_radius > 0);
-}
+bool same_corner(const Disc& a, const Disc& b) { return a.centre == b.centre && a.side == b.side; }
 
 // The deepest intrusion of a portal end into a leg, among the portals the
 // leg spans (a corner of a far part of the corridor seen through a thin wall
 // is not this leg's business).
 std::optional<Intruder> deepest_intruder(const std::vector<Disc>& discs, const std::vector<Leg>& legs,
-                                         std::span<const CorridorPortal> portals,
-                                         std::span<const ShrunkPortal> shrunk, double radius) {
+                                         std::span<const CorridorPortal> portals, std::span<const ShrunkPortal> shrunk,
+                                         double radius) {
   std::optional<Intruder> best;
   double best_depth = 1e-7;
   const long n = static_cast<long>(portals.size());
@@ -206,12 +220,10 @@ std::optional<Intruder> deepest_intruder(const std::vector<Disc>& discs, const s
       const auto ju = static_cast<std::size_t>(j);
       if (shrunk[ju].narrow) continue;  // passed at its middle, clearance impossible
       for (const Side side : {Side::left, Side::right}) {
-        const double sign = side == Side::left ? 1.0 : -1.0;
-        const Disc candidate{side == Side::left ? portals[ju].left : portals[ju].right, sign * radius, j, j, false};
-        const double depth = intrusion(legs[k], candidate.centre, sign, radius);
+        const Disc candidate = corner_disc(portals[ju], ju, side, radius);
+        const double depth = intrusion(legs[k], candidate.centre, sign_of(side), radius);
         if (depth <= best_depth) continue;
-        if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return same_corner(d, candidate); }))
-          continue;
+        if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return same_corner(d, candidate); })) continue;
         best_depth = depth, best = Intruder{k, candidate};
       }
     }
@@ -226,7 +238,7 @@ void extend_corner_ranges(std::vector<Disc>& discs, std::span<const CorridorPort
     if (d.pinned) continue;
     auto end_of = [&](long j) {
       const auto& p = portals[static_cast<std::size_t>(j)];
-      return d.signed_radius > 0 ? p.left : p.right;
+      return d.side == Side::left ? p.left : p.right;
     };
     while (d.first > 0 && end_of(d.first - 1) == d.centre) --d.first;
     while (d.last + 1 < n && end_of(d.last + 1) == d.centre) ++d.last;
@@ -236,7 +248,7 @@ void extend_corner_ranges(std::vector<Disc>& discs, std::span<const CorridorPort
 // Start, corners from the funnel, middles of narrow portals, goal.
 std::vector<Disc> initial_discs(const Corridor& corridor, std::span<const ShrunkPortal> shrunk, double radius) {
   const long n = static_cast<long>(shrunk.size());
-  std::vector<Disc> discs{{corridor.start, 0, -1, -1, true}};
+  std::vector<Disc> discs{pinned_disc(corridor.start, -1)};
   Vec2 piece_start = corridor.start;
   std::size_t piece_first = 0;
   for (std::size_t i = 0; i <= shrunk.size(); ++i) {
@@ -245,15 +257,13 @@ std::vector<Disc> initial_discs(const Corridor& corridor, std::span<const Shrunk
     const auto piece = shrunk.subspan(piece_first, i - piece_first);
     for (const FunnelTurn& t : funnel_turns(piece_start, piece_end, piece)) {
       const std::size_t j = piece_first + t.portal;
-      const auto& p = corridor.portals[j];
-      const Disc d{t.side == Side::left ? p.left : p.right, (t.side == Side::left ? 1.0 : -1.0) * radius,
-                   static_cast<long>(j), static_cast<long>(j), false};
+      const Disc d = corner_disc(corridor.portals[j], j, t.side, radius);
       if (!same_corner(d, discs.back())) discs.push_back(d);
     }
-    if (i < shrunk.size()) discs.push_back({piece_end, 0, static_cast<long>(i), static_cast<long>(i), true});
+    if (i < shrunk.size()) discs.push_back(pinned_disc(piece_end, static_cast<long>(i)));
     piece_start = piece_end, piece_first = i + 1;
   }
-  discs.push_back({corridor.goal, 0, n, n, true});
+  discs.push_back(pinned_disc(corridor.goal, n));
   return discs;
 }
 
@@ -282,7 +292,7 @@ std::vector<Disc> settle_discs(const Corridor& corridor, std::span<const ShrunkP
 // or outside the disc, so sampling never cuts the corner.
 void append_arc(const Disc& disc, const Vec2& arrive, const Vec2& depart, std::vector<Vec2>& out) {
   out.push_back(arrive);
-  const double sign = disc.signed_radius > 0 ? 1.0 : -1.0;
+  const double sign = sign_of(disc.side);
   const Vec2 a = arrive - disc.centre, b = depart - disc.centre;
   double sweep = sign * std::atan2(cross(a, b), a.dot(b));
   if (sweep < 0) sweep += 2 * std::numbers::pi;
@@ -338,8 +348,8 @@ std::optional<Cone> intersect(const Cone& a, const Cone& b) {
   const Cone c{cross(a.left, b.left) < 0 ? b.left : a.left, cross(a.right, b.right) > 0 ? b.right : a.right};
   // The side tests are only meaningful for overlapping cones: check that the
   // new sides lie in both, which rules out cones pointing apart.
-  const bool sides_inside = cone_contains(a, c.left) && cone_contains(b, c.left) && cone_contains(a, c.right) &&
-                            cone_contains(b, c.right);
+  const bool sides_inside =
+      cone_contains(a, c.left) && cone_contains(b, c.left) && cone_contains(a, c.right) && cone_contains(b, c.right);
   if (!sides_inside || cross(c.right, c.left) < 0) return std::nullopt;
   return c;
 }
