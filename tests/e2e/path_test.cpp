@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <unistd.h>
 
 namespace throng::test {
 namespace {
@@ -17,7 +18,8 @@ RunResult throng(const std::vector<std::string>& args) { return run_program(THRO
 
 std::filesystem::path baked_building() {
   static const std::filesystem::path out = [] {
-    const auto dir = scratch_dir("path_building");
+    // One folder per process: CTest runs these tests as parallel processes.
+    const auto dir = scratch_dir("path_building_" + std::to_string(getpid()));
     const RunResult r = throng({"-q", "bake", std::string(THRONG_SOURCE_DIR) + "/assets/building.glb", "-o",
                                 (dir / "building.navmesh").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -52,7 +54,7 @@ TEST(Path, LobbyToTheSouthCorridorAsJson) {
 }
 
 TEST(Path, FlatAndHierarchicalAgreeAndThePictureIsDrawn) {
-  const auto dir = scratch_dir("path_picture");
+  const auto dir = scratch_dir("path_picture_" + std::to_string(getpid()));
   const std::string nav = baked_building().string();
   const RunResult h = throng({"path", nav, "--from", "3,20", "--to", "40,36", "--json"});
   const RunResult f = throng({"path", nav, "--from", "3,20", "--to", "40,36", "--json", "--flat"});
