@@ -274,10 +274,10 @@ TEST(HierarchicalPlanner, MatchesFlatOnTheStadium) {
   expect_quality(c);
 }
 
-// The flat reference is slow on the city: 2,000 of the 10,000 queries are
-// compared with it, all 10,000 are checked for validity and timed.
+// All 10,000 city queries are compared with the flat reference (about 0.2 ms
+// each in a release build).
 TEST(HierarchicalPlanner, MatchesFlatOnTheCity) {
-  const Comparison c = compare_planners(baked("city"), 10000, 2000, 0.25, 1004);
+  const Comparison c = compare_planners(baked("city"), 10000, 10000, 0.25, 1004);
   report("city", 0.25, c);
   expect_quality(c);
 }
