@@ -37,3 +37,10 @@ if(Recast_FOUND)
 else()
   message(STATUS "librecast-dev not found: throng bench bake runs without its Recast baseline")
 endif()
+
+# The Detour baseline of `throng bench path`: Recast and Detour are linked here only.
+if(Recast_FOUND)
+  add_executable(throng-detour-path bench/detour_path.cpp)
+  target_link_libraries(throng-detour-path PRIVATE throng::mesh Recast::Recast Recast::Detour nlohmann_json::nlohmann_json)
+  throng_set_warnings(throng-detour-path)
+endif()

@@ -6,6 +6,7 @@ add_executable(throng
   inspect_navmesh.cpp
   bake_command.cpp
   bench_command.cpp
+  bench_path.cpp
   path_command.cpp
   pending_command.cpp)
 target_include_directories(throng PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -16,5 +17,6 @@ target_compile_definitions(throng PRIVATE
   THRONG_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   THRONG_DEFAULT_GENERATED_ASSETS="${THRONG_GENERATED_ASSETS}"
   THRONG_DEFAULT_EXTERNAL_ASSETS="${THRONG_EXTERNAL_ASSETS}"
-  THRONG_RECAST_BAKE_EXE="$<$<TARGET_EXISTS:throng-recast-bake>:$<TARGET_FILE:throng-recast-bake>>")
+  THRONG_RECAST_BAKE_EXE="$<$<TARGET_EXISTS:throng-recast-bake>:$<TARGET_FILE:throng-recast-bake>>"
+  THRONG_DETOUR_PATH_EXE="$<$<TARGET_EXISTS:throng-detour-path>:$<TARGET_FILE:throng-detour-path>>")
 install(TARGETS throng RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -89,6 +89,7 @@ RecastRun run_recast(const std::string& exe, const BenchModel& m, int repeat) {
 }  // namespace
 
 int run_bench(const BenchOptions& o) {
+  if (o.suite == "path") return run_bench_path(o);
   if (o.suite != "bake") throw NotAvailable{"bench " + o.suite, "the simulation runtime (only 'bake' exists yet)"};
   std::vector<BenchModel> models = default_models();
   if (!o.models.empty()) {

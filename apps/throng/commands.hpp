@@ -65,6 +65,7 @@ struct BenchOptions {
   navmesh::BakeParams params;
 };
 int run_bench(const BenchOptions& options);
+int run_bench_path(const BenchOptions& options);  // suite "path": lengths and times against Detour
 
 struct PathOptions {
   std::filesystem::path navmesh;

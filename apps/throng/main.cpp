@@ -105,7 +105,8 @@ int run(int argc, char** argv) {
   app::BenchOptions bench;
   bench.recast_exe = THRONG_RECAST_BAKE_EXE;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Time the bake (and, later, whole scenarios) against baselines");
-  bench_cmd->add_option("suite", bench.suite, "What to time: bake")->default_val("bake");
+  bench_cmd->add_option("suite", bench.suite, "What to time: bake (every bake stage beside Recast) or path (paths beside Detour)")
+      ->default_val("bake");
   bench_cmd->add_option("--model", bench.models, "Models to bake (repeatable; default: scene models and external meshes)");
   bench_cmd->add_option("--repeat", bench.repeat, "Runs per model; medians are reported")->check(CLI::Range(1, 100));
   bench_cmd->add_option("--json", bench.json, "Write the results as JSON to this file");

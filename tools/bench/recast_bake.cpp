@@ -1,8 +1,11 @@
 // throng-recast-bake: the Recast baseline for `throng bench bake`. Builds a
-// single-tile Recast navmesh of a model with the settings of
-// ../shared/PEERS.md and prints, as JSON, its build time, polygon count and
-// navigable area (all, and the largest connected part). Recast is linked here
-// and nowhere else in Throng.
+// Recast navmesh of a model (one tile, or tiles with --tile-cells) with the
+// settings of ../shared/PEERS.md and prints, as JSON, its build time, polygon
+// count and navigable area (all, and the largest connected part). The build
+// is recast_build.hpp's, shared with throng-detour-path; Recast is linked into
+// these two programs and nowhere else in Throng.
+#include "recast_build.hpp"
+
 #include "throng/core/error.hpp"
 #include "throng/core/timer.hpp"
 #include "throng/mesh/load_model.hpp"
@@ -20,21 +23,7 @@
 
 namespace {
 
-struct Settings {
-  float cell_size = 0.3f, cell_height = 0.2f, agent_height = 2.0f, agent_climb = 0.9f, agent_radius = 0.6f;
-  float slope_deg = 45, edge_max_len = 12, edge_max_error = 1.3f, detail_dist = 6, detail_error = 1;
-  int region_min = 8, region_merge = 20, verts_per_poly = 6;
-};
-
-struct Deleters {
-  void operator()(rcHeightfield* p) const { rcFreeHeightField(p); }
-  void operator()(rcCompactHeightfield* p) const { rcFreeCompactHeightfield(p); }
-  void operator()(rcContourSet* p) const { rcFreeContourSet(p); }
-  void operator()(rcPolyMesh* p) const { rcFreePolyMesh(p); }
-  void operator()(rcPolyMeshDetail* p) const { rcFreePolyMeshDetail(p); }
-};
-template <typename T>
-using Owned = std::unique_ptr<T, Deleters>;
+namespace rb = throng::recast_build;
 
 struct Result {
   bool ok = false;
@@ -80,133 +69,39 @@ void measure(const rcPolyMesh& mesh, Result& r) {
   r.polygons = mesh.npolys;
 }
 
-struct Geometry {
-  std::vector<float> verts;
-  std::vector<int> tris;
-  int vertex_count() const { return static_cast<int>(verts.size() / 3); }
-  int triangle_count() const { return static_cast<int>(tris.size() / 3); }
-};
-
-rcConfig base_config(const Settings& s, const Geometry& g) {
-  rcConfig cfg{};
-  cfg.cs = s.cell_size;
-  cfg.ch = s.cell_height;
-  cfg.walkableSlopeAngle = s.slope_deg;
-  cfg.walkableHeight = static_cast<int>(std::ceil(s.agent_height / cfg.ch));
-  cfg.walkableClimb = static_cast<int>(std::floor(s.agent_climb / cfg.ch));
-  cfg.walkableRadius = static_cast<int>(std::ceil(s.agent_radius / cfg.cs));
-  cfg.maxEdgeLen = static_cast<int>(s.edge_max_len / cfg.cs);
-  cfg.maxSimplificationError = s.edge_max_error;
-  cfg.minRegionArea = s.region_min * s.region_min;
-  cfg.mergeRegionArea = s.region_merge * s.region_merge;
-  cfg.maxVertsPerPoly = s.verts_per_poly;
-  cfg.detailSampleDist = s.detail_dist * cfg.cs;
-  cfg.detailSampleMaxError = s.detail_error * cfg.ch;
-  rcCalcBounds(g.verts.data(), g.vertex_count(), cfg.bmin, cfg.bmax);
-  rcCalcGridSize(cfg.bmin, cfg.bmax, cfg.cs, &cfg.width, &cfg.height);
-  return cfg;
-}
-
-// One Recast build over cfg's bounds (the whole model, or one tile).
-Result build_one(const rcConfig& cfg, const Geometry& g) {
+// One Recast build of the whole model.
+Result build_single(const rb::Settings& s, const rb::Geometry& g) {
+  const rb::Build b = rb::build_one(rb::base_config(s, g), g);
   Result r;
-  throng::Stopwatch watch;
-  rcContext ctx(false);
-  const int nv = g.vertex_count(), nt = g.triangle_count();
-  const float* verts = g.verts.data();
-  const int* tris = g.tris.data();
-  auto fail = [&](const char* step) {
-    r.failed_step = step;
-    r.seconds = watch.seconds();
-    return r;
-  };
-  Owned<rcHeightfield> solid(rcAllocHeightfield());
-  if (!rcCreateHeightfield(&ctx, *solid, cfg.width, cfg.height, cfg.bmin, cfg.bmax, cfg.cs, cfg.ch))
-    return fail("rcCreateHeightfield");
-  std::vector<unsigned char> areas(static_cast<std::size_t>(nt), 0);
-  rcMarkWalkableTriangles(&ctx, cfg.walkableSlopeAngle, verts, nv, tris, nt, areas.data());
-  if (!rcRasterizeTriangles(&ctx, verts, nv, tris, areas.data(), nt, *solid, cfg.walkableClimb))
-    return fail("rcRasterizeTriangles");
-  rcFilterLowHangingWalkableObstacles(&ctx, cfg.walkableClimb, *solid);
-  rcFilterLedgeSpans(&ctx, cfg.walkableHeight, cfg.walkableClimb, *solid);
-  rcFilterWalkableLowHeightSpans(&ctx, cfg.walkableHeight, *solid);
-  Owned<rcCompactHeightfield> chf(rcAllocCompactHeightfield());
-  if (!rcBuildCompactHeightfield(&ctx, cfg.walkableHeight, cfg.walkableClimb, *solid, *chf))
-    return fail("rcBuildCompactHeightfield (too many spans for one tile?)");
-  solid.reset();
-  if (!rcErodeWalkableArea(&ctx, cfg.walkableRadius, *chf)) return fail("rcErodeWalkableArea");
-  if (!rcBuildDistanceField(&ctx, *chf)) return fail("rcBuildDistanceField");
-  if (!rcBuildRegions(&ctx, *chf, cfg.borderSize, cfg.minRegionArea, cfg.mergeRegionArea)) return fail("rcBuildRegions");
-  Owned<rcContourSet> contours(rcAllocContourSet());
-  if (!rcBuildContours(&ctx, *chf, cfg.maxSimplificationError, cfg.maxEdgeLen, *contours))
-    return fail("rcBuildContours");
-  Owned<rcPolyMesh> polys(rcAllocPolyMesh());
-  if (!rcBuildPolyMesh(&ctx, *contours, cfg.maxVertsPerPoly, *polys)) return fail("rcBuildPolyMesh");
-  Owned<rcPolyMeshDetail> detail(rcAllocPolyMeshDetail());
-  if (!rcBuildPolyMeshDetail(&ctx, *polys, *chf, cfg.detailSampleDist, cfg.detailSampleMaxError, *detail))
-    return fail("rcBuildPolyMeshDetail");
-  r.seconds = watch.seconds();
-  r.ok = true;
-  measure(*polys, r);
+  r.ok = b.ok;
+  r.failed_step = b.failed_step;
+  r.seconds = b.seconds;
+  if (b.ok) measure(*b.polys, r);
   return r;
 }
 
 // Tiles of tile_cells x tile_cells cells, each with Recast's usual border;
 // areas add up, the largest part is not stitched across tiles.
-Result build_tiled(const Settings& s, const Geometry& g, int tile_cells) {
-  const rcConfig whole = base_config(s, g);
-  const int border = whole.walkableRadius + 3;
-  const int tiles_x = (whole.width + tile_cells - 1) / tile_cells, tiles_z = (whole.height + tile_cells - 1) / tile_cells;
+Result build_tiled(const rb::Settings& s, const rb::Geometry& g, int tile_cells) {
+  const rb::TileGrid grid = rb::tile_grid(s, g, tile_cells);
   Result total;
-  total.ok = true;
   throng::Stopwatch watch;
-  for (int tz = 0; tz < tiles_z; ++tz)
-    for (int tx = 0; tx < tiles_x; ++tx) {
-      rcConfig cfg = whole;
-      cfg.tileSize = tile_cells;
-      cfg.borderSize = border;
-      cfg.width = cfg.height = tile_cells + 2 * border;
-      cfg.bmin[0] = whole.bmin[0] + static_cast<float>(tx * tile_cells - border) * cfg.cs;
-      cfg.bmin[2] = whole.bmin[2] + static_cast<float>(tz * tile_cells - border) * cfg.cs;
-      cfg.bmax[0] = whole.bmin[0] + static_cast<float>((tx + 1) * tile_cells + border) * cfg.cs;
-      cfg.bmax[2] = whole.bmin[2] + static_cast<float>((tz + 1) * tile_cells + border) * cfg.cs;
-      // Only the triangles that overlap the tile, as Recast's demo does with its chunky mesh.
-      Geometry tile{g.verts, {}};
-      for (int t = 0; t < g.triangle_count(); ++t) {
-        float lo[2] = {1e30f, 1e30f}, hi[2] = {-1e30f, -1e30f};
-        for (int k = 0; k < 3; ++k) {
-          const float* v = &g.verts[3 * g.tris[3 * t + k]];
-          lo[0] = std::min(lo[0], v[0]), hi[0] = std::max(hi[0], v[0]);
-          lo[1] = std::min(lo[1], v[2]), hi[1] = std::max(hi[1], v[2]);
-        }
-        if (hi[0] < cfg.bmin[0] || lo[0] > cfg.bmax[0] || hi[1] < cfg.bmin[2] || lo[1] > cfg.bmax[2]) continue;
-        tile.tris.insert(tile.tris.end(), {g.tris[3 * t], g.tris[3 * t + 1], g.tris[3 * t + 2]});
-      }
-      if (tile.tris.empty()) continue;
-      const Result r = build_one(cfg, tile);
-      if (!r.ok) {
-        total.ok = false;
-        total.failed_step = r.failed_step;
-        break;
-      }
-      total.polygons += r.polygons;
-      total.area += r.area;
-      total.largest_part_area = std::max(total.largest_part_area, r.largest_part_area);
-    }
+  total.failed_step = rb::build_tiles(grid, g, [&](int, int, const rcConfig&, const rb::Build& b) {
+    Result r;
+    measure(*b.polys, r);
+    total.polygons += r.polygons;
+    total.area += r.area;
+    total.largest_part_area = std::max(total.largest_part_area, r.largest_part_area);
+  });
+  total.ok = total.failed_step.empty();
   total.seconds = watch.seconds();
   return total;
 }
 
-Result build(const throng::mesh::TriangleMesh& model, const Settings& s, int tile_cells) {
-  // Recast is Y up: (x, y, z)_zup -> (x, z, -y).
-  Geometry g;
-  g.verts.reserve(model.positions.size() * 3);
-  for (const auto& p : model.positions) g.verts.insert(g.verts.end(), {p.x(), p.z(), -p.y()});
-  g.tris.reserve(model.triangles.size() * 3);
-  for (const auto& t : model.triangles)
-    for (auto i : t) g.tris.push_back(static_cast<int>(i));
+Result build(const throng::mesh::TriangleMesh& model, const rb::Settings& s, int tile_cells) {
+  const rb::Geometry g = rb::to_recast(model);
   if (tile_cells > 0) return build_tiled(s, g, tile_cells);
-  return build_one(base_config(s, g), g);
+  return build_single(s, g);
 }
 
 }  // namespace
@@ -217,7 +112,7 @@ int main(int argc, char** argv) {
     return argc < 2 ? 2 : 0;
   }
   throng::mesh::ImportOptions import;
-  Settings settings;
+  rb::Settings settings;
   int tile_cells = 0;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
