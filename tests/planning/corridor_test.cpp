@@ -156,6 +156,83 @@ TEST(MakeCorridor, OrientsPortalsAsTheWalkerSeesThem) {
   EXPECT_EQ(b.portals[0].right, Vec2(1, 1));
 }
 
+// Two 4 × 2 m cells side by side, the goal cell [0,4]×[0,2] on the left,
+// the start cell [4,8]×[0,2] on the right, joined by the portal x = 4. The
+// goal cell's top edge is a wall from (4,2) to (2,2), then a side portal
+// (2,2) -> (0,2) to a cell [0,2]×[2,4] that is not on the path: the wall end
+// (2,2) is a corner of the goal cell and no portal end of the corridor.
+navmesh::NavMesh side_portal_mesh() {
+  navmesh::NavMesh n;
+  n.cells.vertices = {{0, 0}, {4, 0}, {4, 2}, {2, 2}, {0, 2}, {8, 0}, {8, 2}, {2, 4}, {0, 4}};
+  n.cells.cells.resize(3);
+  constexpr std::int32_t wall = navmesh::CellMesh::no_portal;
+  n.cells.cells[0].vertices = {0, 1, 2, 3, 4};
+  n.cells.cells[0].edge_portal = {wall, 0, wall, 1, wall};
+  n.cells.cells[1].vertices = {1, 5, 6, 2};
+  n.cells.cells[1].edge_portal = {wall, wall, wall, 0};
+  n.cells.cells[2].vertices = {4, 3, 7, 8};
+  n.cells.cells[2].edge_portal = {1, wall, wall, wall};
+  n.cells.portals.push_back({1, 2, {0, 1}, 2.0});
+  n.cells.portals.push_back({3, 4, {0, 2}, 2.0});
+  return n;
+}
+const std::vector<Segment2> side_portal_walls = outline({{0, 0}, {8, 0}, {8, 2}, {2, 2}, {2, 4}, {0, 4}});
+
+double nearest_to(const std::vector<Vec2>& line, const Vec2& q) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < line.size(); ++i)
+    nearest = std::min(nearest, point_segment_distance(q, {line[i - 1], line[i]}));
+  return nearest;
+}
+
+TEST(MakeCorridor, CollectsTheEndCellsWallCorners) {
+  const navmesh::NavMesh n = side_portal_mesh();
+  const Corridor c = make_corridor(n, PathResult{true, {1, 0}, {0}, {{7, 1.5}, {1, 1.9}}, 6, 0});
+  auto sorted = [](std::vector<Vec2> v) {
+    std::sort(v.begin(), v.end(),
+              [](const Vec2& a, const Vec2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
+    return v;
+  };
+  EXPECT_EQ(sorted(c.start_corners), sorted({{4, 0}, {8, 0}, {8, 2}, {4, 2}}));
+  EXPECT_EQ(sorted(c.goal_corners), sorted({{0, 0}, {4, 0}, {4, 2}, {2, 2}, {0, 2}}));  // (2,2) ends a wall
+}
+
+TEST(StringPull, WrapsAGoalCellWallEndNextToASidePortal) {
+  const navmesh::NavMesh n = side_portal_mesh();
+  const Vec2 wall_end(2, 2);
+  const Corridor c = make_corridor(n, PathResult{true, {1, 0}, {0}, {{7, 1.5}, {1, 1.9}}, 6, 0});
+  // Without the cell's corners the straight line passes 0.17 m under (2,2).
+  Corridor blind = c;
+  blind.start_corners.clear(), blind.goal_corners.clear();
+  EXPECT_LT(nearest_to(string_pull(blind, radius), wall_end), 0.2);
+  const auto line = string_pull(c, radius);
+  EXPECT_EQ(line.front(), c.start);
+  EXPECT_EQ(line.back(), c.goal);
+  EXPECT_GE(nearest_to(line, wall_end), radius - 1e-9);
+  EXPECT_LE(nearest_to(line, wall_end), radius + 1e-3);
+  EXPECT_GE(min_clearance(line, side_portal_walls), radius - 1e-9);
+  EXPECT_FALSE(crosses_any(line, side_portal_walls));
+  EXPECT_EQ(portal_order_error(line, c), "");
+  // Walked backwards the same corner belongs to the start cell.
+  const Corridor back = make_corridor(n, PathResult{true, {0, 1}, {0}, {{1, 1.9}, {7, 1.5}}, 6, 0});
+  const auto back_line = string_pull(back, radius);
+  EXPECT_GE(nearest_to(back_line, wall_end), radius - 1e-9);
+  EXPECT_GE(min_clearance(back_line, side_portal_walls), radius - 1e-9);
+  EXPECT_EQ(portal_order_error(back_line, back), "");
+  EXPECT_NEAR(polyline_length(back_line), polyline_length(line), 1e-9);
+}
+
+TEST(StringPull, IgnoresACellCornerNearerThanTheRadiusToTheGoal) {
+  // The goal 0.14 m from the wall end: no path keeps the radius, and the
+  // corner must not pull the path onto itself.
+  const navmesh::NavMesh n = side_portal_mesh();
+  const Corridor c = make_corridor(n, PathResult{true, {1, 0}, {0}, {{7, 1.5}, {1.9, 1.9}}, 6, 0});
+  const auto line = string_pull(c, radius);
+  ASSERT_EQ(line.size(), 2u);
+  EXPECT_EQ(line[1], c.goal);
+  EXPECT_FALSE(crosses_any(line, side_portal_walls));
+}
+
 TEST(StringPull, StraightCorridorIsAStraightLine) {
   const Corridor c = straight({0.5, 0.7}, {9.5, 1.3});
   const auto line = string_pull(c, radius);
@@ -441,9 +518,9 @@ Vec2 nearest_on(const Segment2& piece, const Segment2& wall) {
 }
 
 // Clearance of a string-pulled path, split by where the nearest approach
-// lies: in the start or goal cell, whose walls string_pull cannot see (a
-// Corridor carries only its portals), or in the cells between, whose walls
-// all lie beyond the chords between portal ends.
+// lies: in the start or goal cell, whose wall corners the Corridor carries,
+// or in the cells between, whose walls all lie beyond the chords between
+// portal ends.
 struct LineCheck {
   bool crosses = false;
   double middle = std::numeric_limits<double>::infinity(), ends = std::numeric_limits<double>::infinity();
@@ -468,16 +545,20 @@ LineCheck check_line(const std::vector<Vec2>& line, const Query& query, const na
 }
 
 // True when the polyline through the portal middles keeps the radius from
-// every portal end: then it is a path the disc could take, and the string
-// pulled one, the shortest of them, may not be longer.
+// every portal end and from the end cells' corners: then it is a path the
+// disc could take, and the string pulled one, the shortest of them, may not
+// be longer.
 bool midpoints_keep_radius(const Corridor& c) {
   std::vector<Vec2> points{c.start};
   for (const auto& p : c.portals) points.push_back((p.left + p.right) / 2);
   points.push_back(c.goal);
+  std::vector<Vec2> corners;
+  for (const auto& p : c.portals) corners.insert(corners.end(), {p.left, p.right});
+  corners.insert(corners.end(), c.start_corners.begin(), c.start_corners.end());
+  corners.insert(corners.end(), c.goal_corners.begin(), c.goal_corners.end());
   for (std::size_t i = 1; i < points.size(); ++i)
-    for (const auto& p : c.portals)
-      for (const Vec2& end : {p.left, p.right})
-        if (point_segment_distance(end, {points[i - 1], points[i]}) < radius) return false;
+    for (const Vec2& corner : corners)
+      if (point_segment_distance(corner, {points[i - 1], points[i]}) < radius) return false;
   return true;
 }
 
@@ -499,7 +580,9 @@ void check_model(const std::string& name) {
     const LineCheck check = check_line(line, queries[q], navmesh.cells, levels[queries[q].level].walls);
     middle_clearance = std::min(middle_clearance, check.middle);
     end_clearance = std::min(end_clearance, check.ends);
-    too_close_at_ends += check.ends < radius - 0.01;
+    if (check.ends < radius - 0.01 && too_close_at_ends++ < 3)
+      ADD_FAILURE() << name << " query " << q << ": clearance " << check.ends << " in the end cells from ("
+                    << c.start.transpose() << ") to (" << c.goal.transpose() << "), " << c.portals.size() << " portals";
     if (check.crosses && crossings++ < 3) ADD_FAILURE() << name << " query " << q << " crosses a wall";
     if (check.middle < radius - 0.01 && too_close++ < 3)
       ADD_FAILURE() << name << " query " << q << ": clearance " << check.middle << " from (" << c.start.transpose()
@@ -523,9 +606,10 @@ void check_model(const std::string& name) {
   EXPECT_GE(middle_clearance, radius - 0.01) << name;
   EXPECT_EQ(disorder, 0u) << name;
   EXPECT_EQ(longer, 0u) << name;
-  // Known limitation, kept from getting worse: walls of the start and goal
-  // cells that do not end at a portal of the corridor.
-  EXPECT_LE(too_close_at_ends, queries.size() / 25) << name;
+  // The start and goal lie at least radius + 1 cm from every wall, so the
+  // end cells' corners can be kept at the radius too.
+  EXPECT_EQ(too_close_at_ends, 0u) << name;
+  EXPECT_GE(end_clearance, radius - 0.01) << name;
   std::printf(
       "[ corridor ] %s: %zu queries, %.1f portals and %.1f points per path; min clearance %.5f m between "
       "the end cells, %.5f m in them (%zu paths under r - 1 cm there); length / straight %.3f; "

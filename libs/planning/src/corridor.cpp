@@ -30,6 +30,21 @@ CorridorPortal orient(const navmesh::CellMesh& mesh, std::uint32_t portal, std::
   return {b, a, portal};
 }
 
+// Both ends of the cell's wall edges, each once.
+std::vector<Vec2> wall_corners(const navmesh::CellMesh& mesh, std::uint32_t cell) {
+  std::vector<Vec2> corners;
+  const navmesh::ConvexCell& c = mesh.cells[cell];
+  auto add = [&](std::uint32_t v) {
+    const Vec2& p = mesh.vertices[v];
+    if (std::find(corners.begin(), corners.end(), p) == corners.end()) corners.push_back(p);
+  };
+  for (std::size_t i = 0, n = c.vertices.size(); i < n; ++i) {
+    if (c.edge_portal[i] != navmesh::CellMesh::no_portal) continue;
+    add(c.vertices[i]), add(c.vertices[(i + 1) % n]);
+  }
+  return corners;
+}
+
 // ---------------------------------------------------------------------------
 // Portals shrunk by the radius (Detour's and L&D's clearance convention).
 
@@ -105,19 +120,23 @@ std::vector<FunnelTurn> funnel_turns(const Vec2& start, const Vec2& goal, std::s
 // ---------------------------------------------------------------------------
 // The path of a disc: tangents between discs of radius `radius` around the
 // corners it turns at. A corner on the walker's left is passed on its right,
-// turning counter-clockwise around it. Only portal ends are known here.
-// Between the first and the last cell that is enough: cells are convex, so
-// a cell's boundary between two consecutive portal ends bulges outwards and
-// the portal ends are the only corners the path can bend around. The start
-// and goal cells are only partly known (a Corridor carries no cell walls): a
-// wall of theirs that ends at no portal of the corridor can come closer than
-// the radius.
+// turning counter-clockwise around it. Between the first and the last cell
+// the portal ends are enough: cells are convex, so a cell's boundary between
+// two consecutive portal ends bulges outwards and the portal ends are the
+// only corners the path can bend around. In the start and goal cells a wall
+// need not end at a portal of the corridor (it meets a portal at an acute
+// angle, or ends at a side portal): their wall corners are candidates too,
+// for the legs in those cells. That is enough for straight legs: one whose
+// own ends are the radius from the walls and that keeps the radius from both
+// ends of a wall keeps it from the whole wall (the nearest points of two
+// segments that do not cross include an end of one of them).
 
 struct Disc {
   Vec2 centre;
   Side side = Side::left;
   double signed_radius = 0;  // +r left corner, -r right corner, 0 a point the path must pass
   long first = 0, last = 0;  // the portals (indices into the corridor) whose end it is
+                             // (-1 / n: a corner of the start / goal cell)
   bool pinned = false;       // start, goal, middle of a narrow portal: never removed
 };
 
@@ -207,14 +226,32 @@ bool same_corner(const Disc& a, const Disc& b) { return a.centre == b.centre && 
 
 // The deepest intrusion of a portal end into a leg, among the portals the
 // leg spans (a corner of a far part of the corridor seen through a thin wall
-// is not this leg's business).
+// is not this leg's business), or of a start (goal) cell corner into a leg
+// that starts (ends) in that cell. A cell corner is on the side of the leg
+// it lies on: the leg runs inside the convex cell, so the wall at the corner
+// lies on that side too.
 std::optional<Intruder> deepest_intruder(const std::vector<Disc>& discs, const std::vector<Leg>& legs,
-                                         std::span<const CorridorPortal> portals, std::span<const ShrunkPortal> shrunk,
+                                         const Corridor& corridor, std::span<const ShrunkPortal> shrunk,
                                          double radius) {
   std::optional<Intruder> best;
   double best_depth = 1e-7;
+  const std::span<const CorridorPortal> portals = corridor.portals;
   const long n = static_cast<long>(portals.size());
+  auto cell_corners = [&](std::size_t k, const std::vector<Vec2>& corners, long index) {
+    const Leg& leg = legs[k];
+    for (const Vec2& q : corners) {
+      // The start or goal itself within the radius: no path keeps it.
+      if ((q - corridor.start).norm() < radius || (q - corridor.goal).norm() < radius) continue;
+      const Side side = cross(leg.to - leg.from, q - leg.from) >= 0 ? Side::left : Side::right;
+      const double depth = intrusion(leg, q, sign_of(side), radius);
+      if (depth <= best_depth) continue;
+      if (std::any_of(discs.begin(), discs.end(), [&](const Disc& d) { return d.centre == q; })) continue;
+      best_depth = depth, best = Intruder{k, {q, side, sign_of(side) * radius, index, index, false}};
+    }
+  };
   for (std::size_t k = 0; k < legs.size(); ++k) {
+    if (discs[k].first < 0) cell_corners(k, corridor.start_corners, -1);
+    if (discs[k + 1].last >= n) cell_corners(k, corridor.goal_corners, n);
     const long lo = std::max(0L, discs[k].first), hi = std::min(n - 1, discs[k + 1].last);
     for (long j = lo; j <= hi; ++j) {
       const auto ju = static_cast<std::size_t>(j);
@@ -272,14 +309,15 @@ std::vector<Disc> initial_discs(const Corridor& corridor, std::span<const Shrunk
 std::vector<Disc> settle_discs(const Corridor& corridor, std::span<const ShrunkPortal> shrunk, double radius) {
   std::vector<Disc> discs = initial_discs(corridor, shrunk, radius);
   extend_corner_ranges(discs, corridor.portals);
-  const std::size_t budget = 4 * corridor.portals.size() + 16;
+  const std::size_t budget =
+      4 * (corridor.portals.size() + corridor.start_corners.size() + corridor.goal_corners.size()) + 16;
   for (std::size_t step = 0; step < budget; ++step) {
     const std::vector<Leg> legs = legs_of(discs);
     if (const auto k = wrong_turn(discs, legs)) {
       discs.erase(discs.begin() + static_cast<std::ptrdiff_t>(*k));
       continue;
     }
-    const auto intruder = deepest_intruder(discs, legs, corridor.portals, shrunk, radius);
+    const auto intruder = deepest_intruder(discs, legs, corridor, shrunk, radius);
     if (!intruder) break;
     discs.insert(discs.begin() + static_cast<std::ptrdiff_t>(intruder->leg + 1), intruder->disc);
     extend_corner_ranges(discs, corridor.portals);
@@ -378,6 +416,10 @@ Corridor make_corridor(const navmesh::NavMesh& navmesh, const PathResult& path) 
   }
   for (std::size_t i = 0; i < path.portals.size() && i < path.cells.size(); ++i)
     corridor.portals.push_back(orient(mesh, path.portals[i], path.cells[i]));
+  if (!path.cells.empty()) {
+    corridor.start_corners = wall_corners(mesh, path.cells.front());
+    corridor.goal_corners = wall_corners(mesh, path.cells.back());
+  }
   return corridor;
 }
 

@@ -23,14 +23,24 @@ struct CorridorPortal {
 struct Corridor {
   Vec2 start = Vec2::Zero(), goal = Vec2::Zero();
   std::vector<CorridorPortal> portals;  // in walking order
+  // Both ends of every wall edge (an edge that is no portal) of the start
+  // and of the goal cell, each point once. Between those cells the portal
+  // ends are the only corners a path can bend around; inside them a wall
+  // need not end at a portal of the corridor (a wall meeting a portal at an
+  // acute angle, a wall ending at a side portal). Empty: not known.
+  std::vector<Vec2> start_corners{}, goal_corners{};
 };
 
-// Orients the portals of a planner's result.
+// Orients the portals of a planner's result and collects the wall corners
+// of its start and goal cells.
 Corridor make_corridor(const navmesh::NavMesh& navmesh, const PathResult& path);
 
 // The shortest polyline from start to goal through the portals, each portal
 // shrunk by `radius` at both ends (a portal narrower than 2·radius is used
-// at its middle). Starts with start, ends with goal.
+// at its middle), keeping `radius` from every portal end and from every
+// start or goal cell corner it passes. A cell corner nearer than `radius` to
+// the start or the goal is ignored (no path can keep the radius from it).
+// Starts with start, ends with goal.
 std::vector<Vec2> string_pull(const Corridor& corridor, double radius);
 
 double polyline_length(const std::vector<Vec2>& points);
