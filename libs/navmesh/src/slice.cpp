@@ -127,7 +127,7 @@ void collect_walkable_hit(const RTCFilterFunctionNArguments* args) {
 
 // The mesh in local float coordinates, with the hit-collecting filter.
 struct RayScene {
-  EmbreeDevice device;
+  EmbreeDevice device;  // declared first, so destroyed after the scene
   EmbreeScene scene;
 };
 
@@ -960,7 +960,11 @@ SliceResult slice(const mesh::TriangleMesh& mesh, const BakeParams& params, Bake
     if (found.levels.levels.empty()) throw_no_floor(params);
     log::warning("slice: no floor faces up; reading the model as two-sided (are its normals flipped?)");
   }
-  scene = {};
+  // Scene before device: assigning a fresh RayScene would move the device
+  // first, releasing it while its scene still lives (a use after free inside
+  // Embree, seen as a rare crash).
+  scene.scene.reset();
+  scene.device.reset();
   context.set_count("rays", static_cast<double>(grid.columns()));
   context.set_count("floor_samples", static_cast<double>(found.floors.samples()));
 
