@@ -2,6 +2,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/throng_versi
 
 add_executable(throng
   main.cpp
+  cli_support.cpp
   inspect_command.cpp
   inspect_navmesh.cpp
   bake_command.cpp

@@ -1,3 +1,4 @@
+#include "cli_support.hpp"
 #include "commands.hpp"
 
 #include "throng/core/error.hpp"
@@ -18,23 +19,6 @@ namespace throng::app {
 
 namespace {
 
-Vec3 parse_seed(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream s(text);
-  std::string part;
-  while (std::getline(s, part, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw UsageError{"--seed " + text + ": expected X,Y or X,Y,Z in metres"};
-    }
-  }
-  if (values.size() < 2 || values.size() > 3) throw UsageError{"--seed " + text + ": expected X,Y or X,Y,Z in metres"};
-  return {values[0], values[1], values.size() == 3 ? values[2] : 0.0};
-}
-
 scenario::BakeConfig configure(const BakeOptions& o) {
   scenario::BakeConfig config;
   if (o.config) config = scenario::read_bake_config(*o.config, config);
@@ -50,7 +34,7 @@ scenario::BakeConfig configure(const BakeOptions& o) {
   if (o.key_points) p.key_points = *o.key_points;
   if (!o.seeds.empty()) {
     p.seeds.clear();
-    for (const auto& s : o.seeds) p.seeds.push_back(parse_seed(s));
+    for (const auto& s : o.seeds) p.seeds.push_back(parse_point("--seed", s));
   }
   try {
     navmesh::check(p);

@@ -2,6 +2,7 @@
 // external meshes, and Recast's build of the same meshes (the separate
 // throng-recast-bake program, so Recast is never linked into throng), in one
 // run, side by side; medians over --repeat runs.
+#include "cli_support.hpp"
 #include "commands.hpp"
 
 #include "throng/core/error.hpp"
@@ -21,13 +22,6 @@
 namespace throng::app {
 
 namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
 
 struct BenchModel {
   std::string name;
@@ -152,11 +146,7 @@ int run_bench(const BenchOptions& o) {
     std::fflush(stdout);
     report.push_back(row);
   }
-  if (o.json) {
-    std::ofstream out(*o.json);
-    if (!out) throw InputError(*o.json, "cannot create file");
-    out << report.dump(2) << '\n';
-  }
+  if (o.json) write_text_file(*o.json, report.dump(2) + "\n");
   return exit_ok;
 }
 

@@ -5,6 +5,7 @@
 // (Recast's), and the same pairs are answered by findPath + findStraightPath
 // in the separate throng-detour-path program, so that Detour is never linked
 // into throng.
+#include "cli_support.hpp"
 #include "commands.hpp"
 
 #include "throng/core/error.hpp"
@@ -40,19 +41,6 @@ constexpr double wall_clearance = 0.65;  // [m] sampled points keep this from ev
 constexpr double min_pair_distance = 1;  // [m] shorter pairs say nothing about lengths
 constexpr std::size_t wanted_pairs = 1000, max_draws = 50000;
 constexpr std::uint64_t seed = 20261213;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-double mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0 : sum / static_cast<double>(v.size());
-}
 
 struct PathModel {
   std::string name;
@@ -518,11 +506,7 @@ int run_bench_path(const BenchOptions& o) {
     std::fflush(stdout);
     report.push_back(row);
   }
-  if (o.json) {
-    std::ofstream out(*o.json);
-    if (!out) throw InputError(*o.json, "cannot create file");
-    out << report.dump(2) << '\n';
-  }
+  if (o.json) write_text_file(*o.json, report.dump(2) + "\n");
   return exit_ok;
 }
 

@@ -1,3 +1,4 @@
+#include "cli_support.hpp"
 #include "commands.hpp"
 
 #include "throng/core/error.hpp"
@@ -19,24 +20,6 @@
 namespace throng::app {
 
 namespace {
-
-Vec3 parse_point(const std::string& flag, const std::string& text) {
-  std::vector<double> values;
-  std::stringstream s(text);
-  std::string part;
-  while (std::getline(s, part, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      values.clear();
-      break;
-    }
-  }
-  if (values.size() < 2 || values.size() > 3) throw UsageError{flag + " " + text + ": expected X,Y or X,Y,Z in metres"};
-  return {values[0], values[1], values.size() == 3 ? values[2] : 0.0};
-}
 
 std::uint32_t locate_or_fail(const planning::CellLocator& locator, const Vec3& p, const char* what,
                              const std::filesystem::path& file) {
