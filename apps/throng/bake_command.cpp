@@ -97,7 +97,7 @@ int run_bake(const BakeOptions& o) {
     j["seconds"] = seconds;
     for (const auto& t : context.times()) j["stage_seconds"][t.stage] = t.seconds;
     for (const auto& [name, value] : nav.counts) j["counts"][name] = value;
-    std::cout << j.dump(2) << '\n';
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   } else if (log::level() != log::Level::error) {
     print_report(o, out, nav, context, seconds);
   }

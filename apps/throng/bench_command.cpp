@@ -60,21 +60,22 @@ RecastRun run_recast(const std::string& exe, const BenchModel& m, int repeat) {
   RecastRun run;
   std::vector<double> times;
   for (int i = 0; i < repeat; ++i) {
-    std::string cmd = "'" + exe + "' '" + m.path.string() + "'";
+    std::string cmd = shell_quote(exe) + " " + shell_quote(m.path.string());
     if (m.recast_tile_cells) cmd += " --tile-cells " + std::to_string(m.recast_tile_cells);
     const std::string out = run_capture(cmd + " 2>/dev/null");
     const auto j = nlohmann::json::parse(out, nullptr, false);
-    if (j.is_discarded()) {
+    if (j.is_discarded() || !j.is_object()) {
       run.failure = "no output";
       return run;
     }
-    run.ok = j["ok"];
+    run.ok = j.value("ok", false);
     if (!run.ok) {
       run.failure = j.value("failed_step", "failed");
       return run;
     }
-    times.push_back(j["seconds"]);
-    run.area = j["area_m2"], run.largest = j["largest_part_area_m2"], run.polygons = j["polygons"];
+    times.push_back(j.value("seconds", 0.0));
+    run.area = j.value("area_m2", 0.0), run.largest = j.value("largest_part_area_m2", 0.0);
+    run.polygons = j.value("polygons", 0);
   }
   run.seconds = median(times);
   return run;
@@ -146,7 +147,7 @@ int run_bench(const BenchOptions& o) {
     std::fflush(stdout);
     report.push_back(row);
   }
-  if (o.json) write_text_file(*o.json, report.dump(2) + "\n");
+  if (o.json) write_text_file(*o.json, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return exit_ok;
 }
 

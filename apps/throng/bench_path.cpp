@@ -400,12 +400,13 @@ int run_bench_path(const BenchOptions& o) {
           out << line;
         }
       }
-      std::string cmd = "'" + detour_exe + "' '" + m.path.string() + "' --pairs '" + file.string() +
-                        "' --agent-radius " + std::to_string(radius) + " --repeat " + std::to_string(o.repeat);
+      std::string cmd = shell_quote(detour_exe) + " " + shell_quote(m.path.string()) + " --pairs " +
+                        shell_quote(file.string()) + " --agent-radius " + std::to_string(radius) + " --repeat " +
+                        std::to_string(o.repeat);
       if (m.recast_tile_cells) cmd += " --tile-cells " + std::to_string(m.recast_tile_cells);
       for (const std::string& line : run_lines(cmd + " 2>/dev/null")) {
         auto j = nlohmann::json::parse(line, nullptr, false);
-        if (!j.is_discarded()) answers.push_back(std::move(j));
+        if (!j.is_discarded() && j.is_object()) answers.push_back(std::move(j));
       }
       std::filesystem::remove(file);
       if (answers.size() != pairs.size()) {
@@ -422,12 +423,12 @@ int run_bench_path(const BenchOptions& o) {
       std::vector<std::size_t> index, index_unsnapped;
       for (std::size_t i = 0; i < pairs.size(); ++i) {
         const nlohmann::json& a = answers[i];
-        detour_locate_us.push_back(a["locate_us"]);
-        if (!a["found"]) continue;
+        detour_locate_us.push_back(a.value("locate_us", 0.0));
+        if (!a.value("found", false)) continue;
         ++found;
-        detour_us.push_back(a["time_us"]);
-        if (!a["complete"]) continue;
-        const double length = a["length_m"];
+        detour_us.push_back(a.value("time_us", 0.0));
+        if (!a.value("complete", false)) continue;
+        const double length = a.value("length_m", 0.0);
         if (!(length > 0)) continue;
         ++complete;
         const double ratio = pairs[i].ours / length;
@@ -436,9 +437,9 @@ int run_bench_path(const BenchOptions& o) {
         if (pairs[i].flat > 0) flat_ratios.push_back(pairs[i].flat / length);
         if (ratio > 1.01) ++longer;
         if (ratio < 0.99) ++shorter;
-        const bool on_recast = a["start_snap_m"].get<double>() <= 0.05 && a["goal_snap_m"].get<double>() <= 0.05 &&
-                               std::abs(a["start_dz_m"].get<double>()) <= 1.5 &&
-                               std::abs(a["goal_dz_m"].get<double>()) <= 1.5;
+        const bool on_recast = a.value("start_snap_m", 0.0) <= 0.05 && a.value("goal_snap_m", 0.0) <= 0.05 &&
+                               std::abs(a.value("start_dz_m", 0.0)) <= 1.5 &&
+                               std::abs(a.value("goal_dz_m", 0.0)) <= 1.5;
         if (!on_recast) {
           ++snapped;
           continue;
@@ -473,8 +474,9 @@ int run_bench_path(const BenchOptions& o) {
         const Pair& p = pairs[i];
         const nlohmann::json& a = answers[i];
         list.push_back({p.from.x(), p.from.y(), p.from.z(), p.to.x(), p.to.y(), p.to.z(), p.ours, p.flat,
-                        a["complete"].get<bool>() ? a["length_m"] : nlohmann::json(), a["start_snap_m"],
-                        a["goal_snap_m"], a["start_dz_m"], a["goal_dz_m"]});
+                        a.value("complete", false) ? nlohmann::json(a.value("length_m", 0.0)) : nlohmann::json(),
+                        a.value("start_snap_m", 0.0), a.value("goal_snap_m", 0.0), a.value("start_dz_m", 0.0),
+                        a.value("goal_dz_m", 0.0)});
       }
       row["pairs_list_columns"] = {"x0",
                                    "y0",
@@ -506,7 +508,7 @@ int run_bench_path(const BenchOptions& o) {
     std::fflush(stdout);
     report.push_back(row);
   }
-  if (o.json) write_text_file(*o.json, report.dump(2) + "\n");
+  if (o.json) write_text_file(*o.json, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return exit_ok;
 }
 

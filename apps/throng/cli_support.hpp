@@ -16,6 +16,9 @@ Vec3 parse_point(const std::string& flag, const std::string& text);
 double median(std::vector<double> values);  // 0 for none
 double mean(const std::vector<double>& values);
 
+// `text` quoted for a POSIX shell: safe whatever it contains.
+std::string shell_quote(const std::string& text);
+
 // Writes `text` to `path`; throws InputError naming the file when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 

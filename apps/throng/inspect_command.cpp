@@ -114,7 +114,7 @@ int run_inspect(const InspectOptions& options) {
               view.metres_per_pixel, " m/px, ", static_cast<int>(draw_watch.milliseconds()), " ms)");
   }
   if (options.json)
-    std::cout << to_json(options, summary).dump(2) << '\n';
+    std::cout << to_json(options, summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   else if (log::level() != log::Level::error)
     print_text(options, summary);
   return exit_ok;

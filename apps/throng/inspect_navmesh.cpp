@@ -64,7 +64,7 @@ int inspect_navmesh(const InspectOptions& o) {
   }
   const nlohmann::json j = describe(o, n);
   if (o.json) {
-    std::cout << j.dump(2) << '\n';
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   } else if (log::level() != log::Level::error) {
     std::printf("%s (navmesh of %s)\n", o.input.string().c_str(), n.source_name.c_str());
     std::printf("  levels %zu, cells %zu, portals %zu, tree depth %u, navigable area %.1f m2\n", n.levels.size(),

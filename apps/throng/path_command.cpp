@@ -87,7 +87,7 @@ int run_path(const PathOptions& o) {
     j["time_us"] = micros;
     j["planner"] = o.flat ? "flat" : "hierarchical";
     j["radius_m"] = o.radius;
-    std::cout << j.dump(2) << '\n';
+    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     return exit_ok;
   }
   if (!result.found) {

@@ -45,6 +45,7 @@ NavMesh small_navmesh() {
   n.roadmap.keys_per_portal = 1;
   n.roadmap.key_points = {{{1, 0.5}, 0}};
   n.roadmap.node_first_path = {0, 0, 0, 0};
+  n.roadmap.node_has_paths = {1, 1, 1};
   return n;
 }
 
@@ -145,6 +146,25 @@ TEST(NavmeshFile, BadIndicesBehindAValidChecksumAreCaught) {
   expect_error(path, "corrupted");
   n = small_navmesh();
   n.tree.nodes[0].parent = 99;
+  write_navmesh(n, path);
+  expect_error(path, "corrupted");
+  // A cycle in the tree, key points of a roadmap made for another k, and
+  // roadmap ranges that do not match the tree: each would crash or hang a
+  // planner, so each is refused when read.
+  n = small_navmesh();
+  n.tree.nodes[2].parent = 0;
+  write_navmesh(n, path);
+  expect_error(path, "corrupted");
+  n = small_navmesh();
+  n.roadmap.keys_per_portal = 2;
+  write_navmesh(n, path);
+  expect_error(path, "corrupted");
+  n = small_navmesh();
+  n.roadmap.keys_per_portal = 0;
+  write_navmesh(n, path);
+  expect_error(path, "corrupted");
+  n = small_navmesh();
+  n.roadmap.node_first_path.clear();
   write_navmesh(n, path);
   expect_error(path, "corrupted");
 }

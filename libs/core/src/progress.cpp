@@ -14,7 +14,10 @@ ProgressBar::ProgressBar(std::string label, std::size_t total, std::string unit)
       active_(isatty(STDERR_FILENO) == 1 && log::level() != log::Level::quiet &&
               static_cast<int>(log::level()) >= static_cast<int>(log::Level::warning)) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+// Left early (an exception, say): end the line as it is, without claiming 100 %.
+ProgressBar::~ProgressBar() {
+  if (active_ && !finished_ && last_draw_ >= 0) std::fputc('\n', stderr);
+}
 
 void ProgressBar::update(std::size_t done) {
   if (!active_ || finished_) return;

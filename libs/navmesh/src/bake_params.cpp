@@ -25,7 +25,7 @@ void check(const BakeParams& p) {
   require(p.collinear_angle_deg >= 0 && p.collinear_angle_deg < 90, "collinear_angle_deg", "within 0..90 degrees",
           p.collinear_angle_deg);
   require(p.collinear_distance >= 0, "collinear_distance", ">= 0 m", p.collinear_distance);
-  require(p.key_points >= 1, "key_points", ">= 1", p.key_points);
+  require(p.key_points >= 1 && p.key_points <= 64, "key_points", "within 1..64", p.key_points);
   require(p.agent_radius >= 0, "agent_radius", ">= 0 m", p.agent_radius);
   require(p.max_node_boundary_keys >= 2, "max_node_boundary_keys", ">= 2", p.max_node_boundary_keys);
   for (const Vec3& s : p.seeds)

@@ -278,10 +278,14 @@ AbstractionTree read_tree(Reader& r, const CellMesh& cells) {
   const std::size_t n = t.nodes.size();
   if (t.leaf_count != cells.cells.size() || t.leaf_count > n) r.corrupt("the tree does not match the cells");
   if (n > 0 && t.root >= n) r.corrupt("the tree's root is missing");
-  for (const AbstractNode& node : t.nodes) {
-    if (node.parent != AbstractNode::none && node.parent >= n) r.corrupt("a tree node has a missing parent");
+  // Children always come before their parents (the bake numbers them so):
+  // checking it rules out cycles, which would make every walk up or down loop.
+  for (std::size_t i = 0; i < n; ++i) {
+    const AbstractNode& node = t.nodes[i];
+    if (node.parent != AbstractNode::none && (node.parent >= n || node.parent <= i))
+      r.corrupt("a tree node has a missing or misplaced parent");
     for (auto c : node.children)
-      if (c >= n) r.corrupt("a tree node has a missing child");
+      if (c >= i) r.corrupt("a tree node has a missing or misplaced child");
     for (auto p : node.boundary_portals)
       if (p >= cells.portals.size()) r.corrupt("a tree node refers to a missing portal");
   }
@@ -308,20 +312,27 @@ Roadmap read_roadmap(Reader& r, const CellMesh& cells, const AbstractionTree& tr
   });
   m.node_first_path = r.list<std::uint32_t>(4, [&] { return r.u32(); });
   m.node_has_paths = r.list<std::uint8_t>(1, [&] { return r.u8(); });
-  if (!m.node_has_paths.empty() && m.node_has_paths.size() != tree.nodes.size())
-    r.corrupt("the roadmap's path flags do not match the tree");
-  for (const KeyPoint& k : m.key_points)
-    if (k.portal >= cells.portals.size()) r.corrupt("a key point refers to a missing portal");
+  if (m.keys_per_portal < 1 || m.key_points.size() != cells.portals.size() * m.keys_per_portal)
+    r.corrupt("the roadmap's key points do not match the portals");
+  for (std::size_t i = 0; i < m.key_points.size(); ++i)
+    if (m.key_points[i].portal != i / m.keys_per_portal) r.corrupt("a key point is filed under the wrong portal");
   for (const RoadmapPath& p : m.paths)
     if (p.from >= m.key_points.size() || p.to >= m.key_points.size() ||
         static_cast<std::uint64_t>(p.first_part) + p.part_count > m.parts.size())
       r.corrupt("a roadmap path refers to missing key points or parts");
   for (const PathRef& p : m.parts)
     if (p.node >= tree.nodes.size() || p.path >= m.paths.size()) r.corrupt("a path part refers to a missing path");
-  if (!m.node_first_path.empty() && m.node_first_path.size() != tree.nodes.size() + 1)
+  if (m.node_first_path.size() != tree.nodes.size() + 1 || m.node_has_paths.size() != tree.nodes.size())
     r.corrupt("the roadmap does not match the tree");
-  for (auto f : m.node_first_path)
-    if (f > m.paths.size()) r.corrupt("a node's paths run past the end");
+  for (std::size_t i = 0; i + 1 < m.node_first_path.size(); ++i)
+    if (m.node_first_path[i] > m.node_first_path[i + 1]) r.corrupt("the roadmap's path ranges are out of order");
+  if (m.node_first_path.back() != m.paths.size()) r.corrupt("the roadmap's path ranges do not cover its paths");
+  // A path is made of its own node's children's paths: referring to a node
+  // at or above it would make expanding it loop.
+  for (std::uint32_t node = 0; node + 1 < m.node_first_path.size(); ++node)
+    for (std::uint32_t path = m.node_first_path[node]; path < m.node_first_path[node + 1]; ++path)
+      for (std::uint32_t k = 0; k < m.paths[path].part_count; ++k)
+        if (m.parts[m.paths[path].first_part + k].node >= node) r.corrupt("a path part refers to a node not below it");
   return m;
 }
 

@@ -188,6 +188,9 @@ struct Grid {
 
 std::size_t cells_across(double extent, double cell) {
   const double u = extent / cell;
+  // Casting a value beyond size_t is undefined: refuse absurd grids here.
+  if (!(u < static_cast<double>(kMaxColumns)))
+    throw InputError("the model is too large for cell_size " + std::to_string(cell) + " m (more than 2^30 cells across)");
   // A footprint of exactly k cells stays k cells despite rounding noise.
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(u - 1e-9 * std::max(1.0, u))));
 }

@@ -62,7 +62,10 @@ Image read_png(const std::filesystem::path& path) {
     png_destroy_read_struct(&png, &info, nullptr);
     throw InputError(path, "cannot initialise libpng");
   }
+  // Everything with a destructor lives outside the setjmp block: libpng's
+  // longjmp on a corrupt file must not jump over live C++ objects.
   Image image;
+  std::vector<png_bytep> rows;
   if (setjmp(png_jmpbuf(png)) == 0) {
     png_init_io(png, file.get());
     png_read_info(png, info);
@@ -74,7 +77,7 @@ Image read_png(const std::filesystem::path& path) {
     const int w = static_cast<int>(png_get_image_width(png, info));
     const int h = static_cast<int>(png_get_image_height(png, info));
     image = Image(w, h);
-    std::vector<png_bytep> rows(static_cast<std::size_t>(h));
+    rows.resize(static_cast<std::size_t>(h));
     for (int y = 0; y < h; ++y) rows[y] = image.pixels.data() + static_cast<std::size_t>(y) * w * 4;
     png_read_image(png, rows.data());
     png_read_end(png, nullptr);

@@ -23,7 +23,7 @@ struct BakeParams {
   double collinear_angle_deg = 0.5;  // [deg] [Limit: >= 0] merge consecutive segments turning less
   double collinear_distance = 0.01;  // [m] [Limit: >= 0] ... and whose middle point is this close to the chord
   // Roadmap (L&D §3.3).
-  int key_points = 1;          // [Limit: >= 1] key points per portal
+  int key_points = 1;          // [Limit: 1..64] key points per portal
   double agent_radius = 0.25;  // [m] [Limit: >= 0] key points keep this clearance from portal ends
   int max_node_boundary_keys = 32;   // [Limit: >= 2] abstract nodes with more boundary key points store no
                                      // paths (their count grows with the square of the boundary)
