@@ -27,6 +27,38 @@ inline std::vector<double> key_widths(const navmesh::NavMesh& navmesh) {
   return widths;
 }
 
+// The nodes both planners' graphs share: key points [0, K), then the start
+// (K) and the goal (K + 1), with their positions and the closed-portal test.
+class KeyPointNodes {
+ public:
+  KeyPointNodes(const navmesh::NavMesh& navmesh, const std::vector<double>& key_width, const PathRequest& request)
+      : navmesh_(navmesh),
+        key_width_(key_width),
+        request_(request),
+        min_width_(2 * request.radius),
+        start_(static_cast<std::uint32_t>(key_width.size())),
+        goal_(start_ + 1) {}
+
+  std::uint32_t start() const { return start_; }
+  std::uint32_t goal() const { return goal_; }
+  std::size_t node_count() const { return goal_ + 1; }
+
+  Vec2 position(std::uint32_t node) const {
+    if (node == start_) return request_.start;
+    if (node == goal_) return request_.goal;
+    return navmesh_.roadmap.key_points[node].position;
+  }
+
+ protected:
+  bool open(std::uint32_t key) const { return key_width_[key] >= min_width_; }
+
+  const navmesh::NavMesh& navmesh_;
+  const std::vector<double>& key_width_;
+  const PathRequest& request_;
+  double min_width_;
+  std::uint32_t start_, goal_;
+};
+
 // The node bookkeeping of one A* search over nodes [0, n). A stamp per node
 // makes starting a query O(1); arrays only grow, so after the first queries
 // a search allocates nothing.

@@ -52,24 +52,10 @@ void build_cell_arcs(const navmesh::NavMesh& navmesh, std::vector<std::uint32_t>
 
 // The graph A* sees for one request: key points [0, K), then the start (K)
 // and the goal (K + 1). An arc's `via` is the cell it crosses.
-class FlatGraph {
+class FlatGraph : public detail::KeyPointNodes {
  public:
   FlatGraph(const CellGraph& state, const PathRequest& request)
-      : state_(state),
-        request_(request),
-        min_width_(2 * request.radius),
-        start_(static_cast<std::uint32_t>(state.key_width.size())),
-        goal_(start_ + 1) {}
-
-  std::uint32_t start() const { return start_; }
-  std::uint32_t goal() const { return goal_; }
-  std::size_t node_count() const { return goal_ + 1; }
-
-  Vec2 position(std::uint32_t node) const {
-    if (node == start_) return request_.start;
-    if (node == goal_) return request_.goal;
-    return state_.navmesh.roadmap.key_points[node].position;
-  }
+      : KeyPointNodes(state.navmesh, state.key_width, request), state_(state) {}
 
   template <class Emit>
   void for_each_arc(std::uint32_t node, Emit&& emit) const {
@@ -88,9 +74,6 @@ class FlatGraph {
   }
 
  private:
-  // A portal narrower than the agent is closed: its key points are unusable.
-  bool open(std::uint32_t key) const { return state_.key_width[key] >= min_width_; }
-
   template <class Emit>
   void emit_cell_keys(std::uint32_t cell, Emit& emit) const {
     const std::uint32_t k = state_.navmesh.roadmap.keys_per_portal;
@@ -100,9 +83,6 @@ class FlatGraph {
   }
 
   const CellGraph& state_;
-  const PathRequest& request_;
-  double min_width_;
-  std::uint32_t start_, goal_;
 };
 
 }  // namespace

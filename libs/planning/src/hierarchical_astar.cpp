@@ -239,25 +239,10 @@ class KeptSet {
 // The planning graph of the kept set: key points [0, K), the start (K), the
 // goal (K + 1). An arc's `via` indexes TreeRoadmap::arcs, or is none for
 // the straight segments from the start and to the goal.
-class KeptGraph {
+class KeptGraph : public detail::KeyPointNodes {
  public:
   KeptGraph(const TreeRoadmap& roadmap, KeptSet& kept, const PathRequest& request)
-      : roadmap_(roadmap),
-        kept_(kept),
-        request_(request),
-        min_width_(2 * request.radius),
-        start_(static_cast<std::uint32_t>(roadmap.key_width.size())),
-        goal_(start_ + 1) {}
-
-  std::uint32_t start() const { return start_; }
-  std::uint32_t goal() const { return goal_; }
-  std::size_t node_count() const { return goal_ + 1; }
-
-  Vec2 position(std::uint32_t node) const {
-    if (node == start_) return request_.start;
-    if (node == goal_) return request_.goal;
-    return roadmap_.navmesh.roadmap.key_points[node].position;
-  }
+      : KeyPointNodes(roadmap.navmesh, roadmap.key_width, request), roadmap_(roadmap), kept_(kept) {}
 
   template <class Emit>
   void for_each_arc(std::uint32_t node, Emit&& emit) {
@@ -274,8 +259,6 @@ class KeptGraph {
   }
 
  private:
-  bool open(std::uint32_t key) const { return roadmap_.key_width[key] >= min_width_; }
-
   template <class Emit>
   void emit_node_arcs(std::uint32_t node, std::uint32_t key, Emit& emit) const {
     const std::uint32_t slot = roadmap_.slot(node, key);
@@ -298,9 +281,6 @@ class KeptGraph {
 
   const TreeRoadmap& roadmap_;
   KeptSet& kept_;
-  const PathRequest& request_;
-  double min_width_;
-  std::uint32_t start_, goal_;
 };
 
 }  // namespace
