@@ -19,9 +19,6 @@ GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t 
   const auto& mesh = n.cells;
   const auto& keys = n.roadmap.key_points;
   const std::uint32_t k = std::max<std::uint32_t>(n.roadmap.keys_per_portal, 1);
-  cell_portals_.assign(mesh.cells.size(), {});
-  for (std::uint32_t p = 0; p < mesh.portals.size(); ++p)
-    for (std::uint32_t c : mesh.portals[p].cells) cell_portals_[c].push_back(p);
   distance_.assign(keys.size(), unreached);
   next_.assign(keys.size(), none);
   via_cell_.assign(keys.size(), none);
@@ -32,7 +29,7 @@ GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t 
   // (the straight paths of the roadmap, L&D 2004 §3.3).
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (std::uint32_t p : cell_portals_[goal_cell])
+  for (std::uint32_t p : cell_portals(goal_cell))
     if (open(p))
       for (std::uint32_t key = p * k; key < p * k + k; ++key) {
         distance_[key] = (keys[key].position - goal).norm();
@@ -47,7 +44,7 @@ GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t 
     ++settled_;
     const std::uint32_t portal = keys[key].portal;
     for (std::uint32_t cell : mesh.portals[portal].cells)
-      for (std::uint32_t q : cell_portals_[cell]) {
+      for (std::uint32_t q : cell_portals(cell)) {
         if (q == portal || !open(q)) continue;
         for (std::uint32_t other = q * k; other < q * k + k; ++other) {
           const double candidate = d + (keys[other].position - keys[key].position).norm();
@@ -67,7 +64,7 @@ std::uint32_t GoalField::entry_key(const Vec2& start, std::uint32_t start_cell, 
   const std::uint32_t k = std::max<std::uint32_t>(navmesh_.roadmap.keys_per_portal, 1);
   std::uint32_t best = none;
   double best_distance = unreached;
-  for (std::uint32_t p : cell_portals_[start_cell])
+  for (std::uint32_t p : cell_portals(start_cell))
     for (std::uint32_t key = p * k; key < p * k + k; ++key) {
       if (distance_[key] == unreached) continue;
       // Leaving the start cell through this key point must not re-enter it

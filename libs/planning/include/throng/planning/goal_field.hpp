@@ -41,7 +41,10 @@ class GoalField {
   std::vector<double> distance_;     // per key point, to the goal
   std::vector<std::uint32_t> next_;  // per key point: the next key point, or `to_goal`
   std::vector<std::uint32_t> via_cell_;  // per key point: the cell walked through to reach next_
-  std::vector<std::vector<std::uint32_t>> cell_portals_;
+  // A cell's portals: its leaf's boundary in the abstraction tree (sorted).
+  const std::vector<std::uint32_t>& cell_portals(std::uint32_t cell) const {
+    return navmesh_.tree.nodes[cell].boundary_portals;
+  }
   std::size_t settled_ = 0;
 };
 
