@@ -22,8 +22,12 @@ throng_add_test(mesh_tests unit
   SOURCES mesh/load_model_test.cpp mesh/model_files.cpp
   LIBS throng::mesh)
 throng_add_test(crowd_tests unit
-  SOURCES crowd/agent_state_test.cpp
+  SOURCES crowd/agent_state_test.cpp crowd/neighbours_test.cpp
   LIBS throng::crowd)
+throng_add_test(crowd_clearpath_tests unit SOURCES crowd/clearpath_test.cpp LIBS throng::crowd)
+throng_add_test(crowd_orca_tests unit SOURCES crowd/orca_test.cpp LIBS throng::crowd)
+throng_add_test(crowd_reactive_tests unit SOURCES crowd/reactive_test.cpp LIBS throng::crowd)
+throng_add_test(crowd_delaunay_tests unit SOURCES crowd/kinetic_delaunay_test.cpp LIBS throng::crowd)
 throng_add_test(render_tests unit
   SOURCES render/top_down_test.cpp render/png_test.cpp
   LIBS throng::render)
@@ -91,3 +95,7 @@ throng_add_planning_test(planning_astar_tests
   UNITS flat_astar hierarchical_astar)
 throng_add_planning_test(planning_corridor_tests SOURCES planning/corridor_test.cpp UNITS corridor)
 throng_add_planning_test(planning_goal_field_tests SOURCES planning/goal_field_test.cpp UNITS goal_field flat_astar)
+
+if(THRONG_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
