@@ -28,6 +28,7 @@ throng_add_test(crowd_clearpath_tests unit SOURCES crowd/clearpath_test.cpp LIBS
 throng_add_test(crowd_orca_tests unit SOURCES crowd/orca_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_reactive_tests unit SOURCES crowd/reactive_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_delaunay_tests unit SOURCES crowd/kinetic_delaunay_test.cpp LIBS throng::crowd)
+throng_add_test(crowd_world_tests unit SOURCES crowd/open_world_test.cpp LIBS throng::crowd)
 throng_add_test(render_tests unit
   SOURCES render/top_down_test.cpp render/png_test.cpp
   LIBS throng::render)
@@ -99,3 +100,5 @@ throng_add_planning_test(planning_goal_field_tests SOURCES planning/goal_field_t
 if(THRONG_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+# ClearPath's tests check its private velocity-space geometry directly.
+target_include_directories(crowd_clearpath_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/crowd/src)

@@ -14,8 +14,14 @@ throng_add_library(crowd
   src/nearest_neighbours.cpp
   src/kinetic_delaunay.cpp
   src/clearpath.cpp
+  src/clearpath_pieces.cpp
+  src/clearpath_solve.cpp
   src/orca.cpp
   src/reactive.cpp
   src/avoidance.cpp
+  src/clearance.cpp
+  src/open_scenarios.cpp
+  src/collisions.cpp
+  src/open_world.cpp
   $<TARGET_OBJECTS:throng_crowd_cgal>)
 target_link_libraries(throng_crowd PUBLIC throng::core PRIVATE TBB::tbb)

@@ -1,6 +1,7 @@
 #include "throng/crowd/avoidance.hpp"
 
 #include "throng/crowd/agent_state.hpp"
+#include "throng/crowd/clearance.hpp"
 #include "throng/crowd/clearpath.hpp"
 #include "throng/crowd/orca.hpp"
 #include "throng/crowd/reactive.hpp"
@@ -67,8 +68,13 @@ void solve_velocities(LocalModel model, const AgentState& agents, const Neighbou
       if (stats) results[i] = result;
     }
   });
+  ClearanceStats clearance;
+  if (model == LocalModel::clearpath1 && params.enforce_clearance)
+    clearance = enforce_clearance(agents, walls, params.dt, new_velocity);
   if (stats) {
     *stats = {};
+    stats->slowed = clearance.slowed;
+    stats->stopped = clearance.stopped;
     for (std::size_t i = 0; i < n; ++i) {
       const LocalResult& r = results[i];
       const Vec2 pref{agents.pref_vx[i], agents.pref_vy[i]};

@@ -52,6 +52,9 @@ struct AvoidanceParams {
   double wall_time_horizon = 1.0;   // ΔT against walls [s]
   int max_halvings = 6;             // ClearPath-1: ΔT /= 2 at most this often
   double wall_distance = 3.0;       // [m] walls farther than this are ignored
+  // ClearPath-1 only: the clearance pass (clearance.hpp) removes the
+  // conflicts that the agents' independent choices leave.
+  bool enforce_clearance = true;
 };
 
 struct LocalResult {
@@ -66,6 +69,8 @@ struct AvoidanceStats {
   std::size_t infeasible = 0;   // agents whose model found no feasible velocity
   std::size_t halvings = 0;
   std::size_t dropped = 0;
+  std::size_t slowed = 0;       // clearance pass: agents slowed down
+  std::size_t stopped = 0;      // clearance pass: agents stopped
 };
 
 // One agent, one model (the scalar reference path).
