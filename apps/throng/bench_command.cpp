@@ -85,7 +85,8 @@ RecastRun run_recast(const std::string& exe, const BenchModel& m, int repeat) {
 
 int run_bench(const BenchOptions& o) {
   if (o.suite == "path") return run_bench_path(o);
-  if (o.suite != "bake") throw NotAvailable{"bench " + o.suite, "the simulation runtime (only 'bake' exists yet)"};
+  if (o.suite == "avoid") return run_bench_avoid(o);
+  if (o.suite != "bake") throw NotAvailable{"bench " + o.suite, "the simulation runtime (bake, path and avoid exist)"};
   std::vector<BenchModel> models = default_models();
   if (!o.models.empty()) {
     models.clear();

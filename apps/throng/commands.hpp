@@ -63,9 +63,18 @@ struct BenchOptions {
   bool no_recast = false;
   std::string recast_exe;  // the throng-recast-bake program
   navmesh::BakeParams params;
+  // suite "avoid": open scenarios × local models × thread counts
+  std::vector<std::string> scenarios;     // default: all open scenarios
+  std::vector<std::string> local_models;  // default: all four
+  std::string graph = "kdtree";
+  std::vector<int> threads;               // default: 1 and 2
+  int steps = 0;                          // 0: 200 (Dense-100K: 50)
+  bool full = false;                      // run until every agent arrives (or the step cap)
+  bool no_collisions = false;
 };
 int run_bench(const BenchOptions& options);
 int run_bench_path(const BenchOptions& options);  // suite "path": lengths and times against Detour
+int run_bench_avoid(const BenchOptions& options);  // suite "avoid": local models on the open scenarios
 
 struct PathOptions {
   std::filesystem::path navmesh;

@@ -105,12 +105,22 @@ int run(int argc, char** argv) {
   app::BenchOptions bench;
   bench.recast_exe = THRONG_RECAST_BAKE_EXE;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Time the bake (and, later, whole scenarios) against baselines");
-  bench_cmd->add_option("suite", bench.suite, "What to time: bake (every bake stage beside Recast) or path (paths beside Detour)")
+  bench_cmd->add_option("suite", bench.suite, "What to time: bake (every bake stage beside Recast), path (paths beside Detour) or avoid (local models on the open scenarios)")
       ->default_val("bake");
   bench_cmd->add_option("--model", bench.models, "Models to bake (repeatable; default: scene models and external meshes)");
   bench_cmd->add_option("--repeat", bench.repeat, "Runs per model; medians are reported")->check(CLI::Range(1, 100));
   bench_cmd->add_option("--json", bench.json, "Write the results as JSON to this file");
   bench_cmd->add_flag("--no-recast", bench.no_recast, "Skip the Recast baseline");
+  bench_cmd->add_option("--scenario", bench.scenarios,
+                        "avoid: open scenarios (repeatable; circle-1k, four-streams, back-and-forth-N, dense-10k, dense-100k)");
+  bench_cmd->add_option("--local-model", bench.local_models,
+                        "avoid: local models (repeatable; clearpath1, clearpath2, orca, reactive; default all)");
+  bench_cmd->add_option("--graph", bench.graph, "avoid: neighbour graph (kdtree, delaunay, delaunay2)")->default_val("kdtree");
+  bench_cmd->add_option("--threads", bench.threads, "avoid: thread counts to run (repeatable; default 1 and 2)")
+      ->check(CLI::Range(1, 256));
+  bench_cmd->add_option("--steps", bench.steps, "avoid: steps per run (default 200; Dense-100K 50)")->check(CLI::Range(1, 1000000));
+  bench_cmd->add_flag("--full", bench.full, "avoid: run until every agent arrives or the scenario's step cap");
+  bench_cmd->add_flag("--no-collisions", bench.no_collisions, "avoid: do not count collisions");
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,158 @@
+// `throng bench avoid`: the local models on the ClearPath paper's open
+// scenarios, side by side in one run: per-step time (median, with the
+// neighbour / avoidance / integration breakdown) for each thread count, and
+// the collisions each model lets through.
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+#include "throng/core/log.hpp"
+#include "throng/core/progress.hpp"
+#include "throng/crowd/open_world.hpp"
+
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace throng::app {
+namespace {
+
+struct AvoidRun {
+  std::string scenario, model, graph;
+  int threads = 1;
+  std::size_t agents = 0, steps = 0, arrived = 0;
+  bool all_arrived = false;
+  double arrival_time_s = -1;  // when the last agent arrived, -1 if not all did
+  double step_ms = 0, neighbours_ms = 0, avoidance_ms = 0, integration_ms = 0;  // medians
+  std::size_t collision_pair_steps = 0, max_pairs = 0, wall_penetrations = 0;
+  double max_penetration_m = 0;
+  std::size_t infeasible = 0, slowed = 0;
+};
+
+AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crowd::NeighbourGraph graph, int threads,
+                 std::size_t steps, bool full, bool collisions) {
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
+  crowd::OpenScenario scenario = crowd::make_open_scenario(scenario_name);
+  const std::size_t cap = full ? scenario.step_cap : std::min(steps, scenario.step_cap);
+  crowd::OpenWorldOptions options;
+  options.model = model;
+  options.graph = graph;
+  options.count_collisions = collisions;
+  crowd::OpenWorld world(std::move(scenario), options);
+
+  AvoidRun run;
+  run.scenario = scenario_name;
+  run.model = std::string(crowd::to_string(model));
+  run.graph = std::string(crowd::to_string(graph));
+  run.threads = threads;
+  run.agents = world.agents().size();
+  std::vector<double> total, neighbours, avoidance, integration;
+  ProgressBar bar(scenario_name + " " + run.model + " " + std::to_string(threads) + "t", cap, "steps");
+  const std::size_t warmup = std::min<std::size_t>(20, cap / 10);
+  while (world.steps() < cap && !(full && world.all_arrived())) {
+    const crowd::StepReport r = world.step();
+    if (r.step > warmup) {
+      neighbours.push_back(r.neighbours_s * 1e3);
+      avoidance.push_back(r.avoidance_s * 1e3);
+      integration.push_back(r.integration_s * 1e3);
+      total.push_back((r.neighbours_s + r.avoidance_s + r.integration_s) * 1e3);
+    }
+    run.collision_pair_steps += r.collisions.pairs;
+    run.max_pairs = std::max(run.max_pairs, r.collisions.pairs);
+    run.max_penetration_m = std::max(run.max_penetration_m, r.collisions.max_penetration_m);
+    run.wall_penetrations += r.collisions.wall_penetrations;
+    run.infeasible += r.avoidance.infeasible;
+    run.slowed += r.avoidance.slowed;
+    if (world.all_arrived() && run.arrival_time_s < 0) run.arrival_time_s = world.time_s();
+    bar.update(world.steps());
+  }
+  bar.finish();
+  run.steps = world.steps();
+  run.arrived = world.arrived();
+  run.all_arrived = world.all_arrived();
+  run.step_ms = median(total);
+  run.neighbours_ms = median(neighbours);
+  run.avoidance_ms = median(avoidance);
+  run.integration_ms = median(integration);
+  return run;
+}
+
+nlohmann::json to_json(const AvoidRun& r) {
+  return {{"scenario", r.scenario},
+          {"model", r.model},
+          {"graph", r.graph},
+          {"threads", r.threads},
+          {"agents", r.agents},
+          {"steps", r.steps},
+          {"arrived", r.arrived},
+          {"all_arrived", r.all_arrived},
+          {"arrival_time_s", r.arrival_time_s < 0 ? nlohmann::json() : nlohmann::json(r.arrival_time_s)},
+          {"step_ms_median", r.step_ms},
+          {"steps_per_s", r.step_ms > 0 ? 1e3 / r.step_ms : 0.0},
+          {"us_per_agent_step", r.agents ? r.step_ms * 1e3 / static_cast<double>(r.agents) : 0.0},
+          {"neighbours_ms_median", r.neighbours_ms},
+          {"avoidance_ms_median", r.avoidance_ms},
+          {"integration_ms_median", r.integration_ms},
+          {"collision_pair_steps", r.collision_pair_steps},
+          {"collisions_per_step", r.steps ? static_cast<double>(r.collision_pair_steps) / static_cast<double>(r.steps) : 0.0},
+          {"max_colliding_pairs", r.max_pairs},
+          {"max_penetration_m", r.max_penetration_m},
+          {"wall_penetrations", r.wall_penetrations},
+          {"infeasible_solves", r.infeasible},
+          {"clearance_slowed", r.slowed}};
+}
+
+}  // namespace
+
+int run_bench_avoid(const BenchOptions& o) {
+  std::vector<std::string> scenarios = o.scenarios;
+  if (scenarios.empty())
+    for (std::string_view s : crowd::open_scenario_names()) scenarios.emplace_back(s);
+  std::vector<crowd::LocalModel> models;
+  try {
+    for (const std::string& m : o.local_models) models.push_back(crowd::parse_local_model(m));
+    for (const std::string& s : scenarios) crowd::make_open_scenario(s);  // fail before any long run
+  } catch (const std::invalid_argument& e) {
+    throw UsageError{e.what()};
+  }
+  if (models.empty())
+    models = {crowd::LocalModel::clearpath1, crowd::LocalModel::clearpath2, crowd::LocalModel::orca,
+              crowd::LocalModel::reactive};
+  crowd::NeighbourGraph graph;
+  try {
+    graph = crowd::parse_neighbour_graph(o.graph);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError{e.what()};
+  }
+  std::vector<int> threads = o.threads.empty() ? std::vector<int>{1, 2} : o.threads;
+
+  nlohmann::json report = nlohmann::json::array();
+  std::printf("%-18s %-10s %3s %7s %6s %9s %8s %8s %8s %8s %9s %9s %8s %9s\n", "scenario", "model", "thr", "agents",
+              "steps", "ms/step", "steps/s", "us/agent", "neigh ms", "avoid ms", "arrived", "arrive s", "coll/st",
+              "max pen m");
+  for (const std::string& s : scenarios)
+    for (crowd::LocalModel m : models)
+      for (int t : threads) {
+        // Dense-100K: the first 50 steps, as the peers were measured.
+        const std::size_t steps = o.steps > 0 ? static_cast<std::size_t>(o.steps) : (s == "dense-100k" ? 50 : 200);
+        const AvoidRun r = run_one(s, m, graph, t, steps, o.full, !o.no_collisions);
+        char arrive_text[32] = "-";
+        if (r.arrival_time_s >= 0) std::snprintf(arrive_text, sizeof arrive_text, "%.1f", r.arrival_time_s);
+        const std::string arrive = arrive_text;
+        std::printf("%-18s %-10s %3d %7zu %6zu %9.3f %8.1f %8.3f %8.3f %8.3f %9zu %9s %8.2f %9.4f\n", r.scenario.c_str(),
+                    r.model.c_str(), r.threads, r.agents, r.steps, r.step_ms, r.step_ms > 0 ? 1e3 / r.step_ms : 0.0,
+                    r.agents ? r.step_ms * 1e3 / static_cast<double>(r.agents) : 0.0, r.neighbours_ms, r.avoidance_ms,
+                    r.arrived, arrive.c_str(),
+                    r.steps ? static_cast<double>(r.collision_pair_steps) / static_cast<double>(r.steps) : 0.0,
+                    r.max_penetration_m);
+        std::fflush(stdout);
+        report.push_back(to_json(r));
+      }
+  if (o.json) write_text_file(*o.json, report.dump(2) + "\n");
+  return exit_ok;
+}
+
+}  // namespace throng::app
