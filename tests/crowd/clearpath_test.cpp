@@ -232,7 +232,7 @@ TEST(ClearPath, HeadOnDeviatesToOneSideAndTheAnswerLiesOnTheBoundary) {
     EXPECT_GE(contact_time(b[0].position - a.position, 2 * (r.velocity - apex), 1.0), 2.0 - 1e-6);
     // Closest: a slightly smaller deviation would collide.
     const Vec2 closer = r.velocity + (a.preferred_velocity - r.velocity) * 0.01;
-    EXPECT_LT(contact_time(b[0].position - a.position, 2 * (closer - apex), 1.0), 2.0);
+    EXPECT_LT(contact_time(b[0].position - a.position, 2 * (closer - apex), 1.0 + AvoidanceParams{}.clearpath_margin), 2.0);
   }
 }
 
@@ -312,6 +312,7 @@ TEST(ClearPath, HalvesTheIntervalOnlyWhenTheFullOneIsInfeasible) {
     const clearpath::VelocityLimits limits{1.5, self.velocity, 50.0 * params.dt, true};
     for (int h = 0; h <= r.halvings; ++h) {
       PieceOptions options;
+      options.margin = params.clearpath_margin;
       options.time_horizon = params.time_horizon / std::pow(2.0, h);
       options.wall_time_horizon = params.wall_time_horizon / std::pow(2.0, h);
       std::vector<clearpath::Piece> pieces;
@@ -321,7 +322,8 @@ TEST(ClearPath, HalvesTheIntervalOnlyWhenTheFullOneIsInfeasible) {
         EXPECT_FALSE(v.has_value()) << "trial " << trial << " halving " << h;
       } else {
         ASSERT_TRUE(v.has_value());
-        EXPECT_NEAR((*v - r.velocity).norm(), 0.0, 1e-12);
+        // The answer (the closest point, or a sidestep when blocked) is allowed.
+        for (const auto& piece : pieces) EXPECT_FALSE(piece.contains(r.velocity, -1e-9)) << "trial " << trial;
       }
     }
     EXPECT_GE(params.time_horizon / std::pow(2.0, r.halvings), params.dt);  // never shorter than the step
@@ -428,7 +430,9 @@ TEST(ClearPathInput, NeighbourAtExactlyTheContactDistance) {
   // beyond the reciprocal apex ((1 + 0)/2 along x), and continuous across.
   for (bool cp1 : {true, false})
     for (double gap : {0.0, 1e-15, 1e-12, 1e-9, -1e-15, -1e-12}) {
-      const auto r = solve(agent_at({0, 0}, {1, 0}, {1, 0}), {{{1.0 + gap, 0}, {0, 0}, 0.5}}, {}, cp1);
+      AvoidanceParams exact;
+      exact.clearpath_margin = 0;  // contact at exactly r_A + r_B
+      const auto r = solve(agent_at({0, 0}, {1, 0}, {1, 0}), {{{1.0 + gap, 0}, {0, 0}, 0.5}}, {}, cp1, exact);
       ASSERT_TRUE(r.velocity.allFinite());
       EXPECT_TRUE(r.feasible);
       EXPECT_LE(r.velocity.x(), 0.5 + 1e-6) << gap;

@@ -389,16 +389,14 @@ TEST(OpenWorld, WaypointsInOrderThenStop) {
   EXPECT_EQ(world.arrived(), 1u);
   EXPECT_LT(reached_at[0], reached_at[1]);
   EXPECT_LT(reached_at[1], reached_at[2]);
-  const Vec2 at_end(world.agents().px[0], world.agents().py[0]);
+  // Arrived agents settle on the goal point and stay there.
   for (int k = 0; k < 50; ++k) {
     const StepReport report = world.step();
     EXPECT_EQ(report.arrived, 1u);
-    EXPECT_EQ(world.agents().pref_vx[0], 0.0);
-    EXPECT_EQ(world.agents().pref_vy[0], 0.0);
-    EXPECT_EQ(world.agents().vx[0], 0.0);
-    EXPECT_EQ(world.agents().vy[0], 0.0);
   }
-  EXPECT_EQ(Vec2(world.agents().px[0], world.agents().py[0]), at_end);
+  const Vec2 goal = world.scenario().goals[0].back();
+  EXPECT_LT((Vec2(world.agents().px[0], world.agents().py[0]) - goal).norm(), 1e-6);
+  EXPECT_LT(Vec2(world.agents().vx[0], world.agents().vy[0]).norm(), 1e-6);
 }
 
 TEST(OpenWorld, PerturbationIsSmallAndSeeded) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <span>
 #include <vector>
 
 namespace throng::crowd {
@@ -29,6 +31,26 @@ VelocityLimits limits_of(const SelfAgent& self, double dt) {
   // slows down as fast as it can instead.
   limits.limit_change = self.velocity.norm() <= limits.max_speed + limits.max_change;
   return limits;
+}
+
+// Closest-to-preferred is a poor objective in a symmetric jam: when moving
+// towards the goal is forbidden, standing still is always closest, so a
+// ring of agents facing each other would stand forever. A blocked agent
+// (less than a quarter of its preferred speed towards its goal) steps to
+// the right instead; everyone sharing the rule turns a jam into a swirl.
+Vec2 sidestep_if_blocked(std::span<const Piece> pieces, const VelocityLimits& limits, const Vec2& target,
+                         const Vec2& chosen) {
+  constexpr double kBlocked = 0.25;
+  const double speed = target.norm();
+  if (speed <= 0 || chosen.dot(target) >= kBlocked * speed * speed) return chosen;
+  for (double degrees : {45.0, 90.0}) {
+    const double a = -degrees * std::numbers::pi / 180;
+    const Vec2 turned(target.x() * std::cos(a) - target.y() * std::sin(a),
+                      target.x() * std::sin(a) + target.y() * std::cos(a));
+    if (const auto v = clearpath::closest_allowed(pieces, limits, turned); v && v->dot(turned) >= kBlocked * speed * speed)
+      return *v;
+  }
+  return chosen;
 }
 
 }  // namespace
@@ -62,6 +84,7 @@ LocalResult clearpath_velocity(const LocalProblem& problem, const AvoidanceParam
   options.wall_time_horizon = params.wall_time_horizon > 0 ? params.wall_time_horizon : params.dt;
   options.dt = params.dt;
   options.consistent_side = consistent_side;
+  options.margin = std::max(params.clearpath_margin, 0.0);
   VelocityLimits limits = limits_of(self, params.dt);
 
   thread_local std::vector<Piece> pieces;
@@ -72,7 +95,7 @@ LocalResult clearpath_velocity(const LocalProblem& problem, const AvoidanceParam
     for (const Segment2& w : walls) pieces.push_back(clearpath::wall_piece(self, w, options));
     for (std::size_t i = 0; i < active; ++i) pieces.push_back(clearpath::agent_piece(self, neighbours[i], options));
     if (const auto v = clearpath::closest_allowed(pieces, limits, target)) {
-      result.velocity = *v;
+      result.velocity = consistent_side ? sidestep_if_blocked(pieces, limits, target, *v) : *v;
       result.feasible = result.dropped == 0;
       return result;
     }

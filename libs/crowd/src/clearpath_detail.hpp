@@ -61,6 +61,7 @@ struct PieceOptions {
   double wall_time_horizon = 1.0;  // ΔT against walls [s]
   double dt = 0.1;                 // step, for resolving overlaps [s]
   bool consistent_side = true;     // ClearPath-1's type-II constraint
+  double margin = 0;               // [m] added to every radius sum (see AvoidanceParams)
 };
 
 // The piece of one neighbouring agent (reciprocal: apex (v_A + v_B)/2).

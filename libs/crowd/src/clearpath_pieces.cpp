@@ -56,7 +56,7 @@ bool overlaps(const SelfAgent& self, const Segment2& wall) {
 Piece agent_piece(const SelfAgent& self, const Disc& other, const PieceOptions& options) {
   const Vec2 p = other.position - self.position;
   const double d = p.norm();
-  const double R = std::max(self.radius, 0.0) + std::max(other.radius, 0.0);
+  const double R = std::max(self.radius, 0.0) + std::max(other.radius, 0.0) + options.margin;
   const Vec2 apex = (self.velocity + other.velocity) / 2;
   const Vec2 relative = self.velocity - other.velocity;
 
@@ -98,7 +98,7 @@ Piece agent_piece(const SelfAgent& self, const Disc& other, const PieceOptions& 
 }
 
 Piece wall_piece(const SelfAgent& self, const Segment2& wall, const PieceOptions& options) {
-  const double r = std::max(self.radius, 0.0);
+  const double r = std::max(self.radius, 0.0) + options.margin;
   const Vec2 a = wall.a - self.position;
   const Vec2 b = wall.b - self.position;
   const Vec2 ab = b - a;

@@ -72,7 +72,14 @@ void OpenWorld::set_preferred_velocities() {
   for_each_agent(agents_.size(), [&](std::size_t i) {
     const std::vector<Vec2>& goals = scenario_.goals[i];
     if (waypoint_[i] >= goals.size()) {
-      agents_.pref_vx[i] = agents_.pref_vy[i] = 0;
+      // Arrived: settle on the goal point itself rather than wherever the
+      // arrival disc was entered, so the neighbouring goals stay free.
+      const Vec2 to_goal = goals.back() - Vec2(agents_.px[i], agents_.py[i]);
+      const double distance = to_goal.norm();
+      const double speed = std::min(agents_.preferred_speed[i], distance / scenario_.dt);  // no overshoot
+      const Vec2 settle = distance > 0 ? Vec2(to_goal * (speed / distance)) : Vec2(0, 0);
+      agents_.pref_vx[i] = settle.x();
+      agents_.pref_vy[i] = settle.y();
       return;
     }
     const Vec2 to_goal = goals[waypoint_[i]] - Vec2(agents_.px[i], agents_.py[i]);

@@ -52,6 +52,10 @@ struct AvoidanceParams {
   double wall_time_horizon = 1.0;   // ΔT against walls [s]
   int max_halvings = 6;             // ClearPath-1: ΔT /= 2 at most this often
   double wall_distance = 3.0;       // [m] walls farther than this are ignored
+  // ClearPath: a gap [m] kept between bodies. Agents that end up exactly
+  // touching on every side can only stand still (every move approaches
+  // someone); a few centimetres keep the room that lets a jam swirl apart.
+  double clearpath_margin = 0.05;
   // ClearPath-1 only: the clearance pass (clearance.hpp) removes the
   // conflicts that the agents' independent choices leave.
   bool enforce_clearance = true;
