@@ -16,6 +16,8 @@ throng_add_library(crowd
   src/clearpath.cpp
   src/clearpath_pieces.cpp
   src/clearpath_solve.cpp
+  src/clearpath_simd.cpp
+  src/pclearpath.cpp
   src/orca.cpp
   src/reactive.cpp
   src/avoidance.cpp
@@ -25,3 +27,6 @@ throng_add_library(crowd
   src/open_world.cpp
   $<TARGET_OBJECTS:throng_crowd_cgal>)
 target_link_libraries(throng_crowd PUBLIC throng::core PRIVATE TBB::tbb)
+# Only the SIMD kernel is built for AVX2; it runs when the CPU has it
+# (checked at run time), the scalar path otherwise.
+set_source_files_properties(src/clearpath_simd.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")

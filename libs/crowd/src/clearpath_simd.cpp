@@ -1,0 +1,2 @@
+// P-ClearPath's inter-agent SIMD kernel (compiled with -mavx2).
+namespace throng::crowd::clearpath {}
