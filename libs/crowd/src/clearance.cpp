@@ -3,11 +3,13 @@
 #include "throng/crowd/agent_state.hpp"
 #include "throng/crowd/walls.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 namespace throng::crowd {
 namespace {
@@ -55,17 +57,70 @@ double first_wall_contact(const Vec2& p, const Vec2& u, double r, const Segment2
   return t;
 }
 
-struct Grid {
-  double cell = 1;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
-  static std::uint64_t key(std::int64_t x, std::int64_t y) {
-    return (static_cast<std::uint64_t>(x) << 32) ^ (static_cast<std::uint64_t>(y) & 0xffffffffu);
-  }
-  std::int64_t coord(double v) const { return static_cast<std::int64_t>(std::floor(v / cell)); }
-};
-
 bool finite_agent(const AgentState& a, std::size_t i, const std::vector<Vec2>& v) {
   return std::isfinite(a.px[i]) && std::isfinite(a.py[i]) && std::isfinite(a.radius[i]) && v[i].allFinite();
+}
+
+// For every agent, the agents it could touch within the step at full
+// speed (slowing only shortens the paths, so the list stays complete):
+// a uniform grid with cells as wide as the largest reach, counting-sorted.
+void candidate_pairs(const AgentState& agents, const std::vector<Vec2>& velocity, double dt,
+                     std::vector<std::uint32_t>& offsets, std::vector<std::uint32_t>& others) {
+  const std::size_t n = velocity.size();
+  std::vector<std::uint32_t> live;
+  double reach = 0;
+  Aabb2 box;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (finite_agent(agents, i, velocity)) {
+      live.push_back(i);
+      reach = std::max(reach, 2 * (std::max(agents.radius[i], 0.0) + velocity[i].norm() * dt));
+      box.add(Vec2(agents.px[i], agents.py[i]));
+    }
+  offsets.assign(n + 1, 0);
+  others.clear();
+  if (live.empty()) return;
+  // Cells no smaller than the reach, and not many more than agents.
+  double cell = std::max(reach, 1e-3);
+  const Vec2 size = box.size();
+  while ((size.x() / cell + 1) * (size.y() / cell + 1) > 4.0 * static_cast<double>(live.size()) + 1024) cell *= 2;
+  const auto nx = static_cast<std::size_t>(size.x() / cell) + 1, ny = static_cast<std::size_t>(size.y() / cell) + 1;
+  const auto cell_of = [&](std::uint32_t i, std::size_t& cx, std::size_t& cy) {
+    cx = std::min(nx - 1, static_cast<std::size_t>((agents.px[i] - box.min.x()) / cell));
+    cy = std::min(ny - 1, static_cast<std::size_t>((agents.py[i] - box.min.y()) / cell));
+  };
+  std::vector<std::uint32_t> start(nx * ny + 1, 0), sorted(live.size());
+  for (std::uint32_t i : live) {
+    std::size_t cx, cy;
+    cell_of(i, cx, cy);
+    ++start[cy * nx + cx + 1];
+  }
+  for (std::size_t c = 0; c < nx * ny; ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::uint32_t i : live) {
+    std::size_t cx, cy;
+    cell_of(i, cx, cy);
+    sorted[fill[cy * nx + cx]++] = i;
+  }
+  std::vector<std::vector<std::uint32_t>> lists(n);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, live.size(), 256), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k != r.end(); ++k) {
+      const std::uint32_t i = live[k];
+      std::size_t cx, cy;
+      cell_of(i, cx, cy);
+      for (std::size_t y = cy > 0 ? cy - 1 : 0; y <= std::min(ny - 1, cy + 1); ++y)
+        for (std::size_t x = cx > 0 ? cx - 1 : 0; x <= std::min(nx - 1, cx + 1); ++x)
+          for (std::uint32_t c = start[y * nx + x]; c < start[y * nx + x + 1]; ++c) {
+            const std::uint32_t j = sorted[c];
+            if (j == i) continue;
+            const double dx = agents.px[j] - agents.px[i], dy = agents.py[j] - agents.py[i];
+            const double limit = agents.radius[i] + agents.radius[j] + (velocity[i].norm() + velocity[j].norm()) * dt;
+            if (dx * dx + dy * dy <= limit * limit) lists[i].push_back(j);
+          }
+    }
+  });
+  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + static_cast<std::uint32_t>(lists[i].size());
+  others.resize(offsets.back());
+  for (std::size_t i = 0; i < n; ++i) std::copy(lists[i].begin(), lists[i].end(), others.begin() + offsets[i]);
 }
 
 }  // namespace
@@ -76,64 +131,42 @@ ClearanceStats enforce_clearance(const AgentState& agents, const WallIndex* wall
   const std::size_t n = std::min(agents.size(), velocity.size());
   if (n == 0 || !(dt > 0)) return stats;
 
-  // Candidate pairs: any two agents that could touch within the step at
-  // their full new speeds (slowing only shortens the paths).
-  double reach = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (finite_agent(agents, i, velocity))
-      reach = std::max(reach, 2 * (std::max(agents.radius[i], 0.0) + velocity[i].norm() * dt));
-  Grid grid;
-  grid.cell = std::max(reach, 1e-3);
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (finite_agent(agents, i, velocity))
-      grid.cells[Grid::key(grid.coord(agents.px[i]), grid.coord(agents.py[i]))].push_back(i);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (!finite_agent(agents, i, velocity)) continue;
-    const std::int64_t cx = grid.coord(agents.px[i]), cy = grid.coord(agents.py[i]);
-    for (std::int64_t y = cy - 1; y <= cy + 1; ++y)
-      for (std::int64_t x = cx - 1; x <= cx + 1; ++x) {
-        const auto it = grid.cells.find(Grid::key(x, y));
-        if (it == grid.cells.end()) continue;
-        for (std::uint32_t j : it->second) {
-          if (j <= i) continue;
-          const double dx = agents.px[j] - agents.px[i], dy = agents.py[j] - agents.py[i];
-          const double limit = agents.radius[i] + agents.radius[j] + (velocity[i].norm() + velocity[j].norm()) * dt;
-          if (dx * dx + dy * dy <= limit * limit) pairs.emplace_back(i, j);
-        }
-      }
-  }
-  std::sort(pairs.begin(), pairs.end());
+  std::vector<std::uint32_t> offsets, others;
+  candidate_pairs(agents, velocity, dt, offsets, others);
   std::vector<std::vector<std::uint32_t>> near_walls(walls ? n : 0);
   if (walls && !walls->empty())
-    for (std::size_t i = 0; i < n; ++i)
-      if (finite_agent(agents, i, velocity))
-        walls->near({agents.px[i], agents.py[i]}, agents.radius[i] + velocity[i].norm() * dt, near_walls[i]);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i)
+        if (finite_agent(agents, i, velocity))
+          walls->near({agents.px[i], agents.py[i]}, agents.radius[i] + velocity[i].norm() * dt, near_walls[i]);
+    });
 
+  // Each agent takes the earliest contact over its own list: a pair is
+  // seen from both sides with the same numbers (d and w only change sign),
+  // so both agents agree, and the result does not depend on the threads.
   std::vector<double> factor(n, 1.0), wanted(n);
   const auto conflicts = [&](std::vector<double>& out) {
-    bool any = false;
-    out = factor;
-    for (const auto& [i, j] : pairs) {
-      const Vec2 d(agents.px[j] - agents.px[i], agents.py[j] - agents.py[i]);
-      const Vec2 w = velocity[j] * factor[j] - velocity[i] * factor[i];
-      const double t = first_contact(d, w, agents.radius[i] + agents.radius[j]);
-      if (t < dt) {
-        any = true;
-        out[i] = std::min(out[i], factor[i] * (t / dt) * kShrink);
-        out[j] = std::min(out[j], factor[j] * (t / dt) * kShrink);
-      }
-    }
-    for (std::size_t i = 0; i < near_walls.size(); ++i)
-      for (std::uint32_t wall : near_walls[i]) {
-        const double t = first_wall_contact({agents.px[i], agents.py[i]}, velocity[i] * factor[i], agents.radius[i],
-                                            walls->walls()[wall]);
-        if (t < dt) {
-          any = true;
-          out[i] = std::min(out[i], factor[i] * (t / dt) * kShrink);
+    std::vector<char> conflicted(n, 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        double f = factor[i];
+        for (std::uint32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+          const std::uint32_t j = others[k];
+          const Vec2 d(agents.px[j] - agents.px[i], agents.py[j] - agents.py[i]);
+          const Vec2 w = velocity[j] * factor[j] - velocity[i] * factor[i];
+          const double t = first_contact(d, w, agents.radius[i] + agents.radius[j]);
+          if (t < dt) f = std::min(f, factor[i] * (t / dt) * kShrink), conflicted[i] = 1;
         }
+        if (i < near_walls.size())
+          for (std::uint32_t wall : near_walls[i]) {
+            const double t = first_wall_contact({agents.px[i], agents.py[i]}, velocity[i] * factor[i], agents.radius[i],
+                                                walls->walls()[wall]);
+            if (t < dt) f = std::min(f, factor[i] * (t / dt) * kShrink), conflicted[i] = 1;
+          }
+        out[i] = f;
       }
-    return any;
+    });
+    return std::any_of(conflicted.begin(), conflicted.end(), [](char c) { return c != 0; });
   };
 
   // Slow down to the contact times until they agree; then stop whoever is
