@@ -1,3 +1,17 @@
 throng_add_library(scenario
-  src/bake_config.cpp)
-target_link_libraries(throng_scenario PUBLIC throng::core throng::mesh throng::navmesh PRIVATE tomlplusplus::tomlplusplus)
+  src/bake_config.cpp
+  src/distribution.cpp
+  src/regions.cpp
+  src/seats_file.cpp
+  src/toml_table.cpp
+  src/scene.cpp
+  src/scene_settings.cpp
+  src/scene_shapes.cpp
+  src/scene_profiles.cpp
+  src/scene_goals.cpp
+  src/scene_spawners.cpp
+  src/scene_capacity.cpp
+  src/scene_overrides.cpp)
+# The scene's data names crowd types (LocalModel, NeighbourGraph): scenario sits above crowd.
+target_link_libraries(throng_scenario PUBLIC throng::core throng::mesh throng::navmesh throng::crowd
+                                      PRIVATE tomlplusplus::tomlplusplus)
