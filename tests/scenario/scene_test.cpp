@@ -290,7 +290,7 @@ TEST_F(SceneFile, DefaultsFillEverythingNotWritten) {
   EXPECT_EQ(sim.seed, 1u);
   EXPECT_EQ(sim.threads, 0);
   EXPECT_EQ(sim.local_model, crowd::LocalModel::clearpath1);
-  EXPECT_EQ(sim.neighbour_graph, crowd::NeighbourGraph::kdtree);
+  EXPECT_EQ(sim.neighbour_graph, crowd::NeighbourGraph::delaunay);
   EXPECT_EQ(sim.max_neighbours, 10u);
   EXPECT_EQ(sim.neighbour_distance_m, 15.0);
   EXPECT_EQ(sim.time_horizon_s, 2.0);

@@ -22,7 +22,7 @@ namespace throng::crowd {
 
 struct OpenWorldOptions {
   LocalModel model = LocalModel::clearpath1;
-  NeighbourGraph graph = NeighbourGraph::kdtree;
+  NeighbourGraph graph = NeighbourGraph::delaunay;  // see docs/benchmarks.md for why
   NeighbourQuery query;
   AvoidanceParams avoidance;  // its dt is replaced by the scenario's
   std::uint64_t seed = 1;     // of the preferred-velocity perturbation

@@ -42,7 +42,7 @@ struct SimulationSpec {
   std::uint64_t seed = 1;
   int threads = 0;  // 0: every core
   crowd::LocalModel local_model = crowd::LocalModel::clearpath1;
-  crowd::NeighbourGraph neighbour_graph = crowd::NeighbourGraph::kdtree;
+  crowd::NeighbourGraph neighbour_graph = crowd::NeighbourGraph::delaunay;
   std::size_t max_neighbours = 10;     // [Limit: >= 1]
   double neighbour_distance_m = 15.0;  // [m] [Limit: > 0]
   double time_horizon_s = 2.0;         // [s] [Limit: > 0] ΔT against agents
