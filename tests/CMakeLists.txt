@@ -29,6 +29,7 @@ throng_add_test(crowd_orca_tests unit SOURCES crowd/orca_test.cpp LIBS throng::c
 throng_add_test(crowd_reactive_tests unit SOURCES crowd/reactive_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_delaunay_tests unit SOURCES crowd/kinetic_delaunay_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_world_tests unit SOURCES crowd/open_world_test.cpp LIBS throng::crowd)
+throng_add_test(crowd_pclearpath_tests unit SOURCES crowd/pclearpath_test.cpp LIBS throng::crowd)
 throng_add_test(scenario_tests unit SOURCES scenario/scene_test.cpp LIBS throng::scenario)
 throng_add_test(render_tests unit
   SOURCES render/top_down_test.cpp render/png_test.cpp
@@ -103,3 +104,5 @@ if(THRONG_BUILD_BENCHMARKS)
 endif()
 # ClearPath's tests check its private velocity-space geometry directly.
 target_include_directories(crowd_clearpath_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/crowd/src)
+# P-ClearPath's tests drive the batch driver and the SIMD kernel directly.
+target_include_directories(crowd_pclearpath_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/crowd/src)

@@ -33,7 +33,7 @@ struct AvoidRun {
 };
 
 AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crowd::NeighbourGraph graph, int threads,
-                 std::size_t steps, bool full, bool collisions) {
+                 std::size_t steps, bool full, bool collisions, bool simd) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   crowd::OpenScenario scenario = crowd::make_open_scenario(scenario_name);
   const std::size_t cap = full ? scenario.step_cap : std::min(steps, scenario.step_cap);
@@ -41,6 +41,7 @@ AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crow
   options.model = model;
   options.graph = graph;
   options.count_collisions = collisions;
+  options.avoidance.simd = simd;
   crowd::OpenWorld world(std::move(scenario), options);
 
   AvoidRun run;
@@ -138,7 +139,7 @@ int run_bench_avoid(const BenchOptions& o) {
       for (int t : threads) {
         // Dense-100K: the first 50 steps, as the peers were measured.
         const std::size_t steps = o.steps > 0 ? static_cast<std::size_t>(o.steps) : (s == "dense-100k" ? 50 : 200);
-        const AvoidRun r = run_one(s, m, graph, t, steps, o.full, !o.no_collisions);
+        const AvoidRun r = run_one(s, m, graph, t, steps, o.full, !o.no_collisions, !o.scalar);
         char arrive_text[32] = "-";
         if (r.arrival_time_s >= 0) std::snprintf(arrive_text, sizeof arrive_text, "%.1f", r.arrival_time_s);
         const std::string arrive = arrive_text;

@@ -71,6 +71,7 @@ struct BenchOptions {
   int steps = 0;                          // 0: 200 (Dense-100K: 50)
   bool full = false;                      // run until every agent arrives (or the step cap)
   bool no_collisions = false;
+  bool scalar = false;                    // ClearPath without the SIMD kernel
 };
 int run_bench(const BenchOptions& options);
 int run_bench_path(const BenchOptions& options);  // suite "path": lengths and times against Detour

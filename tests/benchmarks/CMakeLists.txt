@@ -11,3 +11,5 @@ endfunction()
 
 throng_add_benchmark(crowd_bench SOURCES crowd_bench.cpp LIBS throng::crowd)
 throng_add_benchmark(delaunay_bench SOURCES delaunay_bench.cpp LIBS throng::crowd)
+# The solver benchmarks time ClearPath's private kernels directly.
+target_include_directories(crowd_bench PRIVATE ${PROJECT_SOURCE_DIR}/libs/crowd/src)

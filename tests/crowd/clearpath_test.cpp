@@ -159,8 +159,8 @@ TEST(ClearPathPieces, ConsistentSideForbidsTheWrongHalfBeyondTheTruncation) {
 TEST(ClearPathPieces, BothAgentsOfAPairChooseTheSameSide) {
   Rng rng(11, 0);
   for (int trial = 0; trial < 1000; ++trial) {
-    const SelfAgent a = agent_at({rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-2, 2), rng.uniform(-2, 2)}, {});
-    const SelfAgent b = agent_at({rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-2, 2), rng.uniform(-2, 2)}, {});
+    const SelfAgent a = agent_at({rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-2, 2), rng.uniform(-2, 2)}, Vec2::Zero());
+    const SelfAgent b = agent_at({rng.uniform(-5, 5), rng.uniform(-5, 5)}, {rng.uniform(-2, 2), rng.uniform(-2, 2)}, Vec2::Zero());
     if ((a.position - b.position).norm() <= 1.0) continue;
     const auto pa = clearpath::agent_piece(a, {b.position, b.velocity, b.radius}, {});
     const auto pb = clearpath::agent_piece(b, {a.position, a.velocity, a.radius}, {});

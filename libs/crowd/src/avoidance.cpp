@@ -1,5 +1,6 @@
 #include "throng/crowd/avoidance.hpp"
 
+#include "pclearpath.hpp"
 #include "throng/crowd/agent_state.hpp"
 #include "throng/crowd/clearance.hpp"
 #include "throng/crowd/clearpath.hpp"
@@ -33,12 +34,13 @@ LocalResult solve_local(LocalModel model, const LocalProblem& problem, const Avo
   return {problem.self.preferred_velocity, false, 0, 0};
 }
 
-void solve_velocities(LocalModel model, const AgentState& agents, const NeighbourLists& neighbours,
+namespace {
+
+// The scalar reference path: solve_local agent by agent.
+void solve_each_agent(LocalModel model, const AgentState& agents, const NeighbourLists& neighbours,
                       const WallIndex* walls, const AvoidanceParams& params, std::vector<Vec2>& new_velocity,
-                      AvoidanceStats* stats) {
+                      std::vector<LocalResult>* results) {
   const std::size_t n = agents.size();
-  new_velocity.assign(n, Vec2::Zero());
-  std::vector<LocalResult> results(stats ? n : 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 32), [&](const tbb::blocked_range<std::size_t>& range) {
     std::vector<Disc> discs;
     std::vector<std::uint32_t> wall_ids;
@@ -65,9 +67,25 @@ void solve_velocities(LocalModel model, const AgentState& agents, const Neighbou
       LocalResult result = solve_local(model, problem, params);
       if (!result.velocity.allFinite()) result = {Vec2::Zero(), false, result.halvings, result.dropped};
       new_velocity[i] = result.velocity;
-      if (stats) results[i] = result;
+      if (results) (*results)[i] = result;
     }
   });
+}
+
+}  // namespace
+
+void solve_velocities(LocalModel model, const AgentState& agents, const NeighbourLists& neighbours,
+                      const WallIndex* walls, const AvoidanceParams& params, std::vector<Vec2>& new_velocity,
+                      AvoidanceStats* stats) {
+  const std::size_t n = agents.size();
+  new_velocity.assign(n, Vec2::Zero());
+  std::vector<LocalResult> results(stats ? n : 0);
+  const bool clearpath = model == LocalModel::clearpath1 || model == LocalModel::clearpath2;
+  if (clearpath && params.simd && clearpath::simd_available())
+    clearpath::solve_batched(model == LocalModel::clearpath1, agents, neighbours, walls, params, new_velocity,
+                             stats ? &results : nullptr);
+  else
+    solve_each_agent(model, agents, neighbours, walls, params, new_velocity, stats ? &results : nullptr);
   ClearanceStats clearance;
   if (model == LocalModel::clearpath1 && params.enforce_clearance)
     clearance = enforce_clearance(agents, walls, params.dt, new_velocity);

@@ -15,6 +15,10 @@ using clearpath::Piece;
 using clearpath::PieceOptions;
 using clearpath::VelocityLimits;
 
+// A blocked agent makes less than this fraction of its preferred speed
+// towards its goal (see AgentSolver::answer_search).
+constexpr double kBlocked = 0.25;
+
 bool finite(const SelfAgent& a) {
   return a.position.allFinite() && a.velocity.allFinite() && std::isfinite(a.radius) && std::isfinite(a.max_speed) &&
          std::isfinite(a.max_acceleration);
@@ -33,93 +37,146 @@ VelocityLimits limits_of(const SelfAgent& self, double dt) {
   return limits;
 }
 
-// Closest-to-preferred is a poor objective in a symmetric jam: when moving
-// towards the goal is forbidden, standing still is always closest, so a
-// ring of agents facing each other would stand forever. A blocked agent
-// (less than a quarter of its preferred speed towards its goal) steps to
-// the right instead; everyone sharing the rule turns a jam into a swirl.
-Vec2 sidestep_if_blocked(std::span<const Piece> pieces, const VelocityLimits& limits, const Vec2& target,
-                         const Vec2& chosen) {
-  constexpr double kBlocked = 0.25;
-  const double speed = target.norm();
-  if (speed <= 0 || chosen.dot(target) >= kBlocked * speed * speed) return chosen;
-  for (double degrees : {45.0, 90.0}) {
-    const double a = -degrees * std::numbers::pi / 180;
-    const Vec2 turned(target.x() * std::cos(a) - target.y() * std::sin(a),
-                      target.x() * std::sin(a) + target.y() * std::cos(a));
-    if (const auto v = clearpath::closest_allowed(pieces, limits, turned); v && v->dot(turned) >= kBlocked * speed * speed)
-      return *v;
-  }
-  return chosen;
+// `target` turned clockwise (to the right) by `degrees`.
+Vec2 turned_right(const Vec2& target, double degrees) {
+  const double a = -degrees * std::numbers::pi / 180;
+  return {target.x() * std::cos(a) - target.y() * std::sin(a), target.x() * std::sin(a) + target.y() * std::cos(a)};
 }
 
 }  // namespace
 
-LocalResult clearpath_velocity(const LocalProblem& problem, const AvoidanceParams& params, bool consistent_side) {
-  const SelfAgent& self = problem.self;
-  if (!finite(self) || !(params.dt > 0)) return {Vec2::Zero(), false, 0, 0};
-  Vec2 target = self.preferred_velocity.allFinite() ? self.preferred_velocity : Vec2::Zero();
+namespace clearpath {
 
-  thread_local std::vector<Disc> neighbours;
-  thread_local std::vector<Segment2> walls;
-  neighbours.clear();
-  walls.clear();
+bool AgentSolver::start(const LocalProblem& problem, const AvoidanceParams& params, bool consistent_side) {
+  self_ = problem.self;
+  consistent_side_ = consistent_side;
+  result_ = {};
+  stage_ = Stage::done;
+  if (!finite(self_) || !(params.dt > 0)) {
+    result_ = {Vec2::Zero(), false, 0, 0};
+    return false;
+  }
+  dt_ = params.dt;
+  max_halvings_ = params.max_halvings;
+  target_ = self_.preferred_velocity.allFinite() ? self_.preferred_velocity : Vec2::Zero();
+
+  neighbours_.clear();
+  walls_.clear();
   for (const Disc& d : problem.neighbours)
-    if (finite(d)) neighbours.push_back(d);
+    if (finite(d)) neighbours_.push_back(d);
   for (const Segment2& w : problem.walls)
-    if (finite(w)) walls.push_back(w);
+    if (finite(w)) walls_.push_back(w);
 
   // ClearPath-2 (§3.4): an agent that overlaps something wants to stand
   // still, so the smallest velocity that resolves the overlap is chosen.
   if (!consistent_side) {
-    const bool colliding = std::any_of(neighbours.begin(), neighbours.end(),
-                                       [&](const Disc& d) { return clearpath::overlaps(self, d); }) ||
-                           std::any_of(walls.begin(), walls.end(),
-                                       [&](const Segment2& w) { return clearpath::overlaps(self, w); });
-    if (colliding) target = Vec2::Zero();
+    const bool colliding = std::any_of(neighbours_.begin(), neighbours_.end(),
+                                       [&](const Disc& d) { return overlaps(self_, d); }) ||
+                           std::any_of(walls_.begin(), walls_.end(), [&](const Segment2& w) { return overlaps(self_, w); });
+    if (colliding) target_ = Vec2::Zero();
   }
 
-  PieceOptions options;
-  options.time_horizon = params.time_horizon > 0 ? params.time_horizon : params.dt;
-  options.wall_time_horizon = params.wall_time_horizon > 0 ? params.wall_time_horizon : params.dt;
-  options.dt = params.dt;
-  options.consistent_side = consistent_side;
-  options.margin = std::max(params.clearpath_margin, 0.0);
-  VelocityLimits limits = limits_of(self, params.dt);
+  options_.time_horizon = params.time_horizon > 0 ? params.time_horizon : params.dt;
+  options_.wall_time_horizon = params.wall_time_horizon > 0 ? params.wall_time_horizon : params.dt;
+  options_.dt = params.dt;
+  options_.consistent_side = consistent_side;
+  options_.margin = std::max(params.clearpath_margin, 0.0);
+  limits_ = limits_of(self_, params.dt);
+  active_ = neighbours_.size();
+  build_pieces();
+  query_ = target_;
+  stage_ = Stage::search;
+  return true;
+}
 
-  thread_local std::vector<Piece> pieces;
-  std::size_t active = neighbours.size();  // nearest first: dropping pops the farthest
-  LocalResult result;
-  for (;;) {
-    pieces.clear();
-    for (const Segment2& w : walls) pieces.push_back(clearpath::wall_piece(self, w, options));
-    for (std::size_t i = 0; i < active; ++i) pieces.push_back(clearpath::agent_piece(self, neighbours[i], options));
-    if (const auto v = clearpath::closest_allowed(pieces, limits, target)) {
-      result.velocity = consistent_side ? sidestep_if_blocked(pieces, limits, target, *v) : *v;
-      result.feasible = result.dropped == 0;
-      return result;
-    }
-    // The guarantee must cover the whole step: ΔT never drops below dt.
-    if (consistent_side && result.halvings < params.max_halvings && options.time_horizon / 2 >= params.dt) {
-      // ClearPath-1 (§3.3): guarantee a shorter interval instead.
-      options.time_horizon /= 2;
-      options.wall_time_horizon /= 2;
-      ++result.halvings;
-    } else if (options.consistent_side) {
-      options.consistent_side = false;  // keep the truncated cones, drop the side rule
-    } else if (limits.limit_change) {
-      limits.limit_change = false;  // an emergency stop beats a collision
-    } else if (active > 0) {
-      --active;  // §3.2: relax by dropping the farthest neighbour
-      ++result.dropped;
-    } else {
-      break;
-    }
+// Walls first, then the neighbours nearest first (the line indices, and so
+// the tie-breaks, follow this order); dropped neighbours are the farthest.
+void AgentSolver::build_pieces() {
+  pieces_.clear();
+  for (const Segment2& w : walls_) pieces_.push_back(wall_piece(self_, w, options_));
+  for (std::size_t i = 0; i < active_; ++i) pieces_.push_back(agent_piece(self_, neighbours_[i], options_));
+}
+
+void AgentSolver::answer(const std::optional<Vec2>& velocity) {
+  switch (stage_) {
+    case Stage::search: answer_search(velocity); return;
+    case Stage::sidestep_45:
+    case Stage::sidestep_90: answer_sidestep(velocity); return;
+    case Stage::done: return;
   }
-  // Walls alone leave nothing reachable: stop as well as possible.
-  result.velocity = clearpath::clamp_to_limits(Vec2::Zero(), limits_of(self, params.dt));
-  result.feasible = false;
-  return result;
+}
+
+void AgentSolver::finish(const Vec2& velocity) {
+  result_.velocity = velocity;
+  result_.feasible = result_.dropped == 0;
+  stage_ = Stage::done;
+}
+
+void AgentSolver::answer_search(const std::optional<Vec2>& velocity) {
+  if (!velocity) {
+    relax();
+    return;
+  }
+  // Closest-to-preferred is a poor objective in a symmetric jam: when moving
+  // towards the goal is forbidden, standing still is always closest, so a
+  // ring of agents facing each other would stand forever. A blocked
+  // ClearPath-1 agent (less than a quarter of its preferred speed towards
+  // its goal) steps to the right instead, 45° then 90°; everyone sharing
+  // the rule turns a jam into a swirl.
+  const double speed = target_.norm();
+  if (!consistent_side_ || speed <= 0 || velocity->dot(target_) >= kBlocked * speed * speed) {
+    finish(*velocity);
+    return;
+  }
+  chosen_ = *velocity;
+  stage_ = Stage::sidestep_45;
+  query_ = turned_right(target_, 45.0);
+}
+
+void AgentSolver::answer_sidestep(const std::optional<Vec2>& velocity) {
+  const double speed = target_.norm();
+  if (velocity && velocity->dot(query_) >= kBlocked * speed * speed) {
+    finish(*velocity);
+  } else if (stage_ == Stage::sidestep_45) {
+    stage_ = Stage::sidestep_90;
+    query_ = turned_right(target_, 90.0);
+  } else {
+    finish(chosen_);
+  }
+}
+
+// Nothing reachable is allowed: relax one constraint and search again.
+void AgentSolver::relax() {
+  // The guarantee must cover the whole step: ΔT never drops below dt.
+  if (consistent_side_ && result_.halvings < max_halvings_ && options_.time_horizon / 2 >= dt_) {
+    // ClearPath-1 (§3.3): guarantee a shorter interval instead.
+    options_.time_horizon /= 2;
+    options_.wall_time_horizon /= 2;
+    ++result_.halvings;
+  } else if (options_.consistent_side) {
+    options_.consistent_side = false;  // keep the truncated cones, drop the side rule
+  } else if (limits_.limit_change) {
+    limits_.limit_change = false;  // an emergency stop beats a collision
+  } else if (active_ > 0) {
+    --active_;  // §3.2: relax by dropping the farthest neighbour
+    ++result_.dropped;
+  } else {
+    // Walls alone leave nothing reachable: stop as well as possible.
+    result_.velocity = clamp_to_limits(Vec2::Zero(), limits_of(self_, dt_));
+    result_.feasible = false;
+    stage_ = Stage::done;
+    return;
+  }
+  build_pieces();
+}
+
+}  // namespace clearpath
+
+LocalResult clearpath_velocity(const LocalProblem& problem, const AvoidanceParams& params, bool consistent_side) {
+  thread_local clearpath::AgentSolver solver;  // keeps its buffers' capacity
+  solver.start(problem, params, consistent_side);
+  while (!solver.done()) solver.answer(clearpath::closest_allowed(solver.pieces(), solver.limits(), solver.query()));
+  return solver.result();
 }
 
 }  // namespace throng::crowd

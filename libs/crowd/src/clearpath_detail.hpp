@@ -13,6 +13,7 @@
 // points keeps every decision away from the points where lines cross, which
 // is what makes the inside/outside test fragile in floating point.
 
+#include "clearpath_lanes.hpp"
 #include "throng/crowd/avoidance.hpp"
 
 #include <array>
@@ -22,12 +23,7 @@
 
 namespace throng::crowd::clearpath {
 
-// Tolerances (all in m/s in velocity space; velocities are O(1) m/s).
-// A velocity counts as allowed only if it is at least kMargin outside every
-// piece, so touching a cone side never lets a collision through rounding.
-inline constexpr double kMargin = 1e-9;
-// Below this, a line is taken as parallel to a half-plane's boundary.
-inline constexpr double kParallel = 1e-12;
+// kMargin, kParallel: clearpath_lanes.hpp.
 // ClearPath-1 passes a neighbour on the side of the current sideways
 // relative speed (v_A − v_B)·p⊥_AB; below this [m/s] it passes on the right.
 inline constexpr double kSideTie = 0.05;
@@ -76,7 +72,53 @@ bool overlaps(const SelfAgent& self, const Segment2& wall);
 Vec2 clamp_to_limits(const Vec2& target, const VelocityLimits& limits);
 
 // The allowed, reachable velocity closest to `target`, or nullopt when the
-// pieces cover every reachable velocity.
+// pieces cover every reachable velocity. Ties go to the lowest line index
+// (piece·3 + plane), then to the lower parameter along the line.
 std::optional<Vec2> closest_allowed(std::span<const Piece> pieces, const VelocityLimits& limits, const Vec2& target);
+
+// True when v lies inside some piece (Piece::contains with kMargin).
+bool forbidden(std::span<const Piece> pieces, const Vec2& v);
+
+// clearpath_velocity as a sequence of closest_allowed problems: the first
+// attempt, ΔT halvings and relaxations (§3.2–3.3), then ClearPath-1's
+// sidestep for blocked agents. The scalar path answers each problem in
+// turn; the batch driver answers many agents' problems at once on the SIMD
+// lanes. Every decision is made here, so both give the same velocity.
+class AgentSolver {
+ public:
+  // False when the agent cannot be solved (done; result() stands still).
+  bool start(const LocalProblem& problem, const AvoidanceParams& params, bool consistent_side);
+  bool done() const { return stage_ == Stage::done; }
+  // The problem to answer next: closest_allowed(pieces(), limits(), query()).
+  std::span<const Piece> pieces() const { return pieces_; }
+  const VelocityLimits& limits() const { return limits_; }
+  const Vec2& query() const { return query_; }
+  void answer(const std::optional<Vec2>& velocity);
+  const LocalResult& result() const { return result_; }
+
+ private:
+  enum class Stage { search, sidestep_45, sidestep_90, done };
+  void build_pieces();
+  void answer_search(const std::optional<Vec2>& velocity);
+  void answer_sidestep(const std::optional<Vec2>& velocity);
+  void relax();
+  void finish(const Vec2& velocity);
+
+  SelfAgent self_;
+  bool consistent_side_ = true;
+  double dt_ = 0;
+  int max_halvings_ = 0;
+  std::vector<Disc> neighbours_;  // the finite ones, nearest first
+  std::vector<Segment2> walls_;
+  std::size_t active_ = 0;  // neighbours not dropped
+  PieceOptions options_;
+  VelocityLimits limits_;
+  std::vector<Piece> pieces_;
+  Vec2 target_ = Vec2::Zero();  // the preferred velocity (ClearPath-2: zero when overlapping)
+  Vec2 query_ = Vec2::Zero();   // the target of the current problem
+  Vec2 chosen_ = Vec2::Zero();  // the search's answer, while sidestepping
+  Stage stage_ = Stage::done;
+  LocalResult result_;
+};
 
 }  // namespace throng::crowd::clearpath

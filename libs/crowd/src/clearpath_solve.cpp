@@ -1,5 +1,6 @@
 // ClearPath's search for the closest allowed velocity (Guy et al. 2009,
-// §3.5, steps 1–5), along the boundary lines of the pieces.
+// §3.5, steps 1–5), along the boundary lines of the pieces: the scalar
+// instantiation of the kernel in clearpath_lanes.hpp.
 
 #include "clearpath_detail.hpp"
 
@@ -11,46 +12,67 @@ namespace throng::crowd::clearpath {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kNoLine = std::numeric_limits<std::size_t>::max();
 
-struct Interval {
-  double lo, hi;
+// A boundary line and its distance from the target (no point on it is closer).
+struct LineRef {
+  double bound;
+  int index;  // piece·3 + plane
 };
 
-// Parameters t of the line point + t·dir inside the disc (centre, radius).
-Interval chord(const Vec2& point, const Vec2& dir, const Vec2& centre, double radius) {
-  const Vec2 rel = point - centre;
-  const double b = rel.dot(dir);
-  const double disc = b * b - rel.squaredNorm() + radius * radius;
-  if (disc < 0) return {kInf, -kInf};
-  const double h = std::sqrt(disc);
-  return {-b - h, -b + h};
-}
-
-// The open interval of t for which point + t·dir lies inside the piece
-// (empty when lo >= hi). A convex piece meets a line in one interval.
-Interval clip(const Piece& piece, const Vec2& point, const Vec2& dir) {
-  Interval in{-kInf, kInf};
-  for (int k = 0; k < piece.count; ++k) {
-    const HalfPlane& h = piece.planes[k];
-    const double a = (point - h.point).dot(h.normal);
-    const double b = dir.dot(h.normal);
-    if (std::abs(b) < kParallel) {
-      if (a <= 0) return {kInf, -kInf};  // the whole line is on the allowed side
-      continue;
+// The pieces' lines in index order; the position of the nearest (NaN
+// bounds last, ties to the lower index), kNoLine when there are none.
+std::size_t boundary_lines(std::span<const Piece> pieces, const Vec2& target, std::vector<LineRef>& lines) {
+  lines.clear();
+  for (int i = 0; i < static_cast<int>(pieces.size()); ++i)
+    for (int k = 0; k < pieces[static_cast<std::size_t>(i)].count; ++k) {
+      const HalfPlane& h = pieces[static_cast<std::size_t>(i)].planes[static_cast<std::size_t>(k)];
+      lines.push_back({std::abs((target - h.point).dot(h.normal)), 3 * i + k});
     }
-    const double t = -a / b;
-    if (b > 0)
-      in.lo = std::max(in.lo, t);
-    else
-      in.hi = std::min(in.hi, t);
-    if (in.lo >= in.hi) return in;
-  }
-  return in;
+  const auto key = [](const LineRef& r) { return std::isnan(r.bound) ? kInf : r.bound; };
+  std::size_t nearest = kNoLine;
+  for (std::size_t s = 0; s < lines.size(); ++s)
+    if (nearest == kNoLine || key(lines[s]) < key(lines[nearest])) nearest = s;
+  return nearest;
 }
 
-struct LineRef {
-  double bound;  // distance from the target to the line: no point on it is closer
-  int piece, plane;
+// One agent's pieces as the kernel's source of one lane (clearpath_lanes.hpp).
+struct PiecesSource {
+  using D = double;
+  std::span<const Piece> pieces_;
+  const std::vector<LineRef>& lines_;  // index order
+  std::size_t nearest_;                // visited first
+  const VelocityLimits& limits_;
+  const Vec2& target_;
+  double* cut_lo_;
+  double* cut_hi_;
+
+  int pieces() const { return static_cast<int>(pieces_.size()); }
+  int planes(int j) const { return pieces_[static_cast<std::size_t>(j)].count; }
+  PlaneOf<double> plane(int j, int k) const {
+    const HalfPlane& h = pieces_[static_cast<std::size_t>(j)].planes[static_cast<std::size_t>(k)];
+    return {h.point.x(), h.point.y(), h.normal.x(), h.normal.y()};
+  }
+  int steps() const { return 1 + static_cast<int>(lines_.size()); }
+  double bound(int step) const {
+    if (step == 0) return nearest_ == kNoLine ? kNaN : lines_[nearest_].bound;
+    const auto s = static_cast<std::size_t>(step - 1);
+    return s == nearest_ ? kNaN : lines_[s].bound;  // the nearest went first
+  }
+  LineOf<double> line(int step) const {
+    const int index = lines_[step == 0 ? nearest_ : static_cast<std::size_t>(step - 1)].index;
+    return {plane(index / 3, index % 3), static_cast<double>(index / 3), static_cast<double>(index)};
+  }
+  double target_x() const { return target_.x(); }
+  double target_y() const { return target_.y(); }
+  double max_speed() const { return limits_.max_speed; }
+  double current_x() const { return limits_.current.x(); }
+  double current_y() const { return limits_.current.y(); }
+  double max_change() const { return limits_.max_change; }
+  bool limit_change() const { return limits_.limit_change; }
+  double* cut_lo() const { return cut_lo_; }
+  double* cut_hi() const { return cut_hi_; }
 };
 
 }  // namespace
@@ -96,68 +118,23 @@ Vec2 clamp_to_limits(const Vec2& target, const VelocityLimits& limits) {
   return best;
 }
 
+bool forbidden(std::span<const Piece> pieces, const Vec2& v) {
+  return std::any_of(pieces.begin(), pieces.end(), [&](const Piece& p) { return p.contains(v); });
+}
+
 std::optional<Vec2> closest_allowed(std::span<const Piece> pieces, const VelocityLimits& limits, const Vec2& target) {
-  const auto allowed = [&](const Vec2& v) {
-    return std::none_of(pieces.begin(), pieces.end(), [&](const Piece& p) { return p.contains(v); });
-  };
-  const Vec2 start = clamp_to_limits(target, limits);
-  if (allowed(start)) return start;
-
-  // Lemma 1: the answer lies on a boundary line. Visit the lines nearest the
-  // target first; a line farther than the best point found cannot improve it.
   thread_local std::vector<LineRef> lines;
-  thread_local std::vector<Interval> cuts;
-  lines.clear();
-  for (int i = 0; i < static_cast<int>(pieces.size()); ++i)
-    for (int k = 0; k < pieces[i].count; ++k) {
-      const HalfPlane& h = pieces[i].planes[k];
-      lines.push_back({std::abs((target - h.point).dot(h.normal)), i, k});
-    }
-  std::sort(lines.begin(), lines.end(), [](const LineRef& x, const LineRef& y) {
-    return x.bound < y.bound || (x.bound == y.bound && (x.piece < y.piece || (x.piece == y.piece && x.plane < y.plane)));
-  });
+  thread_local std::vector<double> cuts;
+  const Vec2 start = clamp_to_limits(target, limits);
+  if (!forbidden(pieces, start)) return start;
 
-  std::optional<Vec2> best;
-  double best_d2 = kInf;
-  for (const LineRef& line : lines) {
-    if (line.bound * line.bound >= best_d2) break;
-    const HalfPlane& h = pieces[line.piece].planes[line.plane];
-    const Vec2 dir{-h.normal.y(), h.normal.x()};
-    Interval reach = chord(h.point, dir, Vec2::Zero(), limits.max_speed);
-    if (limits.limit_change) {
-      const Interval change = chord(h.point, dir, limits.current, limits.max_change);
-      reach = {std::max(reach.lo, change.lo), std::min(reach.hi, change.hi)};
-    }
-    if (!(reach.lo <= reach.hi)) continue;
-
-    // Step 2–5: the other pieces cut open intervals out of the reachable
-    // chord; a point on this line is never inside its own piece.
-    cuts.clear();
-    for (int j = 0; j < static_cast<int>(pieces.size()); ++j) {
-      if (j == line.piece) continue;
-      const Interval in = clip(pieces[j], h.point, dir);
-      if (in.lo < in.hi && in.hi + kMargin > reach.lo && in.lo - kMargin < reach.hi)
-        cuts.push_back({in.lo - kMargin, in.hi + kMargin});
-    }
-    std::sort(cuts.begin(), cuts.end(), [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
-
-    const double wanted = (target - h.point).dot(dir);
-    const auto consider = [&](double lo, double hi) {
-      if (lo > hi) return;
-      const double t = std::clamp(wanted, lo, hi);
-      const Vec2 v = h.point + t * dir;
-      const double d2 = (v - target).squaredNorm();
-      if (d2 < best_d2) best_d2 = d2, best = v;
-    };
-    double free_from = reach.lo;  // start of the current allowed stretch
-    for (const Interval& cut : cuts) {
-      if (cut.lo > free_from) consider(free_from, std::min(cut.lo, reach.hi));
-      free_from = std::max(free_from, cut.hi);
-      if (free_from > reach.hi) break;
-    }
-    if (free_from <= reach.hi) consider(free_from, reach.hi);
-  }
-  return best;
+  // Lemma 1: the answer lies on a boundary line.
+  cuts.resize(2 * pieces.size());
+  const std::size_t nearest = boundary_lines(pieces, target, lines);
+  PiecesSource source{pieces, lines, nearest, limits, target, cuts.data(), cuts.data() + pieces.size()};
+  Vec2 v;
+  if (search_lines(source, v.x(), v.y())) return v;
+  return std::nullopt;
 }
 
 }  // namespace throng::crowd::clearpath

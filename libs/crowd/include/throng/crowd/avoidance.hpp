@@ -59,6 +59,10 @@ struct AvoidanceParams {
   // ClearPath-1 only: the clearance pass (clearance.hpp) removes the
   // conflicts that the agents' independent choices leave.
   bool enforce_clearance = true;
+  // ClearPath: solve four agents at a time with the AVX2 kernel
+  // (P-ClearPath) when the CPU has it; the same velocities, bit for bit.
+  // False forces the scalar path (for comparisons).
+  bool simd = true;
 };
 
 struct LocalResult {
