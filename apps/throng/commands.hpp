@@ -66,7 +66,7 @@ struct BenchOptions {
   // suite "avoid": open scenarios × local models × thread counts
   std::vector<std::string> scenarios;     // default: all open scenarios
   std::vector<std::string> local_models;  // default: all four
-  std::string graph = "kdtree";
+  std::string graph = "delaunay";
   std::vector<int> threads;               // default: 1 and 2
   int steps = 0;                          // 0: 200 (Dense-100K: 50)
   bool full = false;                      // run until every agent arrives (or the step cap)

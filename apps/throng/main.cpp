@@ -115,7 +115,7 @@ int run(int argc, char** argv) {
                         "avoid: open scenarios (repeatable; circle-1k, four-streams, back-and-forth-N, dense-10k, dense-100k)");
   bench_cmd->add_option("--local-model", bench.local_models,
                         "avoid: local models (repeatable; clearpath1, clearpath2, orca, reactive; default all)");
-  bench_cmd->add_option("--graph", bench.graph, "avoid: neighbour graph (kdtree, delaunay, delaunay2)")->default_val("kdtree");
+  bench_cmd->add_option("--graph", bench.graph, "avoid: neighbour graph (delaunay, delaunay2, kdtree)")->default_val("delaunay");
   bench_cmd->add_option("--threads", bench.threads, "avoid: thread counts to run (repeatable; default 1 and 2)")
       ->check(CLI::Range(1, 256));
   bench_cmd->add_option("--steps", bench.steps, "avoid: steps per run (default 200; Dense-100K 50)")->check(CLI::Range(1, 1000000));
