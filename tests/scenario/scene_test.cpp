@@ -380,6 +380,9 @@ struct ErrorCase {
   std::string key;   // the message must name it
 };
 
+// Shown by CTest and gtest beside the test name instead of a byte dump.
+void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.what; }
+
 class SceneErrors : public SceneFile, public ::testing::WithParamInterface<ErrorCase> {};
 
 TEST_P(SceneErrors, OneInputErrorNamingFileLineAndKey) {
