@@ -5,9 +5,12 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 
+#include "throng/core/error.hpp"
 #include "throng/core/log.hpp"
 #include "throng/core/progress.hpp"
 #include "throng/crowd/open_world.hpp"
+#include "throng/render/canvas.hpp"
+#include "throng/render/colormap.hpp"
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -32,8 +35,54 @@ struct AvoidRun {
   std::size_t infeasible = 0, slowed = 0;
 };
 
+// Every agent's path, sampled every few steps, coloured by the agent's
+// starting angle around the crowd's centre (so streams and swirls show),
+// with the final positions as discs.
+class TrajectoryPicture {
+ public:
+  explicit TrajectoryPicture(std::size_t every) : every_(every) {}
+  void sample(const crowd::AgentState& agents, std::size_t step) {
+    if (step % every_ != 0) return;
+    if (paths_.empty()) {
+      paths_.resize(agents.size());
+      Vec2 centre = Vec2::Zero();
+      for (std::size_t i = 0; i < agents.size(); ++i) centre += Vec2(agents.px[i], agents.py[i]);
+      centre /= std::max<double>(1, static_cast<double>(agents.size()));
+      for (std::size_t i = 0; i < agents.size(); ++i)
+        hue_.push_back((std::atan2(agents.py[i] - centre.y(), agents.px[i] - centre.x()) + 3.141592653589793) /
+                       (2 * 3.141592653589793));
+    }
+    for (std::size_t i = 0; i < agents.size() && i < paths_.size(); ++i) {
+      paths_[i].emplace_back(agents.px[i], agents.py[i]);
+    }
+  }
+  void write(const std::filesystem::path& path, double radius) const {
+    Aabb2 box;
+    for (const auto& p : paths_)
+      for (const Vec2& q : p) box.add(q);
+    if (box.empty()) return;
+    render::Canvas canvas(box, 1000, {255, 255, 255, 255}, 12, 2);
+    const double width = std::max(0.6, 0.3 * radius / canvas.metres_per_pixel());
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      const render::Rgba c = render::viridis(hue_[i]);
+      const render::Rgba faint{c[0], c[1], c[2], 90};
+      for (std::size_t k = 1; k < paths_[i].size(); ++k) canvas.line(paths_[i][k - 1], paths_[i][k], width, faint);
+    }
+    for (std::size_t i = 0; i < paths_.size(); ++i)
+      if (!paths_[i].empty())
+        canvas.disc(paths_[i].back(), std::max(1.0, radius / canvas.metres_per_pixel()), render::viridis(hue_[i]));
+    render::write_png(canvas.finish(), path);
+  }
+
+ private:
+  std::size_t every_;
+  std::vector<std::vector<Vec2>> paths_;
+  std::vector<double> hue_;
+};
+
 AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crowd::NeighbourGraph graph, int threads,
-                 std::size_t steps, bool full, bool collisions, bool simd) {
+                 std::size_t steps, bool full, bool collisions, bool simd,
+                 const std::optional<std::filesystem::path>& png) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
   crowd::OpenScenario scenario = crowd::make_open_scenario(scenario_name);
   const std::size_t cap = full ? scenario.step_cap : std::min(steps, scenario.step_cap);
@@ -53,8 +102,11 @@ AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crow
   std::vector<double> total, neighbours, avoidance, integration;
   ProgressBar bar(scenario_name + " " + run.model + " " + std::to_string(threads) + "t", cap, "steps");
   const std::size_t warmup = std::min<std::size_t>(20, cap / 10);
+  TrajectoryPicture picture(std::max<std::size_t>(1, cap / 400));
+  if (png) picture.sample(world.agents(), 0);
   while (world.steps() < cap && !(full && world.all_arrived())) {
     const crowd::StepReport r = world.step();
+    if (png) picture.sample(world.agents(), world.steps());
     if (r.step > warmup) {
       neighbours.push_back(r.neighbours_s * 1e3);
       avoidance.push_back(r.avoidance_s * 1e3);
@@ -78,6 +130,10 @@ AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crow
   run.neighbours_ms = median(neighbours);
   run.avoidance_ms = median(avoidance);
   run.integration_ms = median(integration);
+  if (png) {
+    const double radius = world.agents().empty() ? 0.5 : world.agents().radius[0];
+    picture.write(*png / (scenario_name + "-" + run.model + "-" + run.graph + "-" + std::to_string(threads) + "t.png"), radius);
+  }
   return run;
 }
 
@@ -128,6 +184,12 @@ int run_bench_avoid(const BenchOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw UsageError{e.what()};
   }
+  if (o.png_dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(*o.png_dir, ec);
+    if (ec || !std::filesystem::is_directory(*o.png_dir))
+      throw InputError(o.png_dir->string(), "cannot create the picture directory");
+  }
   std::vector<int> threads = o.threads.empty() ? std::vector<int>{1, 2} : o.threads;
 
   nlohmann::json report = nlohmann::json::array();
@@ -139,7 +201,7 @@ int run_bench_avoid(const BenchOptions& o) {
       for (int t : threads) {
         // Dense-100K: the first 50 steps, as the peers were measured.
         const std::size_t steps = o.steps > 0 ? static_cast<std::size_t>(o.steps) : (s == "dense-100k" ? 50 : 200);
-        const AvoidRun r = run_one(s, m, graph, t, steps, o.full, !o.no_collisions, !o.scalar);
+        const AvoidRun r = run_one(s, m, graph, t, steps, o.full, !o.no_collisions, !o.scalar, o.png_dir);
         char arrive_text[32] = "-";
         if (r.arrival_time_s >= 0) std::snprintf(arrive_text, sizeof arrive_text, "%.1f", r.arrival_time_s);
         const std::string arrive = arrive_text;

@@ -71,6 +71,7 @@ struct BenchOptions {
   int steps = 0;                          // 0: 200 (Dense-100K: 50)
   bool full = false;                      // run until every agent arrives (or the step cap)
   bool no_collisions = false;
+  std::optional<std::filesystem::path> png_dir;  // avoid: draw each run's trajectories here
   bool scalar = false;                    // ClearPath without the SIMD kernel
 };
 int run_bench(const BenchOptions& options);

@@ -121,6 +121,7 @@ int run(int argc, char** argv) {
   bench_cmd->add_option("--steps", bench.steps, "avoid: steps per run (default 200; Dense-100K 50)")->check(CLI::Range(1, 1000000));
   bench_cmd->add_flag("--full", bench.full, "avoid: run until every agent arrives or the scenario's step cap");
   bench_cmd->add_flag("--no-collisions", bench.no_collisions, "avoid: do not count collisions");
+  bench_cmd->add_option("--png", bench.png_dir, "avoid: draw every run's trajectories as a PNG into this directory");
   bench_cmd->add_flag("--scalar", bench.scalar, "avoid: solve ClearPath agent by agent, without the SIMD kernel");
 
   try {
