@@ -1,5 +1,7 @@
 #include "throng/crowd/avoidance.hpp"
 
+#include "agent_problem.hpp"
+
 #include "pclearpath.hpp"
 #include "throng/crowd/agent_state.hpp"
 #include "throng/crowd/clearance.hpp"
@@ -14,16 +16,6 @@
 #include <cmath>
 
 namespace throng::crowd {
-namespace {
-
-bool finite_agent(const AgentState& a, std::size_t i) {
-  return std::isfinite(a.px[i]) && std::isfinite(a.py[i]) && std::isfinite(a.vx[i]) && std::isfinite(a.vy[i]) &&
-         std::isfinite(a.pref_vx[i]) && std::isfinite(a.pref_vy[i]) && std::isfinite(a.radius[i]) &&
-         a.radius[i] > 0 && std::isfinite(a.max_speed[i]) && std::isfinite(a.max_acceleration[i]);
-}
-
-}  // namespace
-
 LocalResult solve_local(LocalModel model, const LocalProblem& problem, const AvoidanceParams& params) {
   switch (model) {
     case LocalModel::clearpath1: return clearpath_velocity(problem, params, true);
@@ -41,29 +33,12 @@ void solve_each_agent(LocalModel model, const AgentState& agents, const Neighbou
                       const WallIndex* walls, const AvoidanceParams& params, std::vector<Vec2>& new_velocity,
                       std::vector<LocalResult>* results) {
   const std::size_t n = agents.size();
+  const std::vector<char> finite = detail::finite_agents(agents);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 32), [&](const tbb::blocked_range<std::size_t>& range) {
-    std::vector<Disc> discs;
-    std::vector<std::uint32_t> wall_ids;
-    std::vector<Segment2> wall_segments;
+    detail::ProblemScratch scratch;
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      if (!finite_agent(agents, i)) continue;
-      discs.clear();
-      if (i < neighbours.agent_count())
-        for (std::uint32_t j : neighbours.of(i))
-          if (j < n && finite_agent(agents, j))
-            discs.push_back({{agents.px[j], agents.py[j]}, {agents.vx[j], agents.vy[j]}, agents.radius[j]});
-      wall_segments.clear();
-      const Vec2 p{agents.px[i], agents.py[i]};
-      if (walls && !walls->empty()) {
-        wall_ids.clear();
-        walls->near(p, params.wall_distance + agents.radius[i], wall_ids);
-        for (std::uint32_t w : wall_ids) wall_segments.push_back(walls->walls()[w]);
-      }
-      LocalProblem problem;
-      problem.self = {p, {agents.vx[i], agents.vy[i]}, {agents.pref_vx[i], agents.pref_vy[i]}, agents.radius[i],
-                      agents.max_speed[i], agents.max_acceleration[i]};
-      problem.neighbours = discs;
-      problem.walls = wall_segments;
+      if (!finite[i]) continue;
+      const LocalProblem problem = detail::gather_problem(agents, finite, neighbours, walls, params, i, scratch);
       LocalResult result = solve_local(model, problem, params);
       if (!result.velocity.allFinite()) result = {Vec2::Zero(), false, result.halvings, result.dropped};
       new_velocity[i] = result.velocity;

@@ -33,13 +33,6 @@ std::uint64_t bucket_of(const Cell& c, std::uint64_t mask) {
   return h & mask;
 }
 
-double distance_to_segment(const Vec2& p, const Segment2& s) {
-  const Vec2 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
-}
-
 CollisionCount merge(CollisionCount a, const CollisionCount& b) {
   a.pairs += b.pairs;
   a.max_penetration_m = std::max(a.max_penetration_m, b.max_penetration_m);
@@ -126,7 +119,7 @@ std::size_t count_wall_penetrations(const AgentState& agents, const std::vector<
           near.clear();
           walls.near(p, agents.radius[i], near);
           if (std::any_of(near.begin(), near.end(),
-                          [&](std::uint32_t w) { return distance_to_segment(p, walls.walls()[w]) < limit; }))
+                          [&](std::uint32_t w) { return walls.walls()[w].distance(p) < limit; }))
             ++count;
         }
         return count;

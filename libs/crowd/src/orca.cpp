@@ -40,13 +40,6 @@ bool finite(const Disc& d) { return d.position.allFinite() && d.velocity.allFini
 
 bool finite(const Segment2& s) { return s.a.allFinite() && s.b.allFinite(); }
 
-Vec2 closest_point_on_segment(const Segment2& s, const Vec2& p) {
-  const Vec2 ab = s.direction();
-  const double length_sq = ab.squaredNorm();
-  if (length_sq <= 0) return s.a;
-  return s.a + std::clamp((p - s.a).dot(ab) / length_sq, 0.0, 1.0) * ab;
-}
-
 // ---------------------------------------------------------------------------
 // Truncated velocity obstacles.
 //
@@ -163,7 +156,7 @@ OrcaLine agent_line(const SelfAgent& self, const Disc& other, const AvoidancePar
 // Non-reciprocal: a wall does not move, the agent takes all of the change.
 OrcaLine wall_line(const SelfAgent& self, const Segment2& wall, const AvoidanceParams& params) {
   const double radius = std::max(self.radius, 0.0);
-  const Vec2 from_wall = self.position - closest_point_on_segment(wall, self.position);
+  const Vec2 from_wall = self.position - wall.closest_point(self.position);
   const double distance = from_wall.norm();
 
   if (distance > radius && !is_tiny(from_wall)) {

@@ -10,6 +10,8 @@
 
 #include "pclearpath.hpp"
 
+#include "agent_problem.hpp"
+
 #include "clearpath_detail.hpp"
 #include "throng/crowd/agent_state.hpp"
 #include "throng/crowd/clearpath.hpp"
@@ -34,47 +36,18 @@ constexpr int kSkipped = -1;             // a non-finite agent: velocity zero, i
 
 // --- The gather of solve_velocities (avoidance.cpp), agent by agent. ---
 
-bool finite_agent(const AgentState& a, std::size_t i) {
-  return std::isfinite(a.px[i]) && std::isfinite(a.py[i]) && std::isfinite(a.vx[i]) && std::isfinite(a.vy[i]) &&
-         std::isfinite(a.pref_vx[i]) && std::isfinite(a.pref_vy[i]) && std::isfinite(a.radius[i]) &&
-         a.radius[i] > 0 && std::isfinite(a.max_speed[i]) && std::isfinite(a.max_acceleration[i]);
-}
-
 struct Crowd {
   const AgentState& agents;
   const NeighbourLists& lists;
   const WallIndex* walls;
   const AvoidanceParams& params;
-  std::vector<char> finite;  // finite_agent, per slot
+  std::vector<char> finite;  // detail::finite_agent, per slot
 };
 
-struct ProblemScratch {
-  std::vector<Disc> discs;
-  std::vector<std::uint32_t> wall_ids;
-  std::vector<Segment2> wall_segments;
-};
+using detail::ProblemScratch;
 
 LocalProblem problem_of(const Crowd& crowd, std::size_t i, ProblemScratch& scratch) {
-  const AgentState& agents = crowd.agents;
-  const std::size_t n = agents.size();
-  scratch.discs.clear();
-  if (i < crowd.lists.agent_count())
-    for (std::uint32_t j : crowd.lists.of(i))
-      if (j < n && crowd.finite[j])
-        scratch.discs.push_back({{agents.px[j], agents.py[j]}, {agents.vx[j], agents.vy[j]}, agents.radius[j]});
-  scratch.wall_segments.clear();
-  const Vec2 p{agents.px[i], agents.py[i]};
-  if (crowd.walls && !crowd.walls->empty()) {
-    scratch.wall_ids.clear();
-    crowd.walls->near(p, crowd.params.wall_distance + agents.radius[i], scratch.wall_ids);
-    for (std::uint32_t w : scratch.wall_ids) scratch.wall_segments.push_back(crowd.walls->walls()[w]);
-  }
-  LocalProblem problem;
-  problem.self = {p, {agents.vx[i], agents.vy[i]}, {agents.pref_vx[i], agents.pref_vy[i]}, agents.radius[i],
-                  agents.max_speed[i], agents.max_acceleration[i]};
-  problem.neighbours = scratch.discs;
-  problem.walls = scratch.wall_segments;
-  return problem;
+  return detail::gather_problem(crowd.agents, crowd.finite, crowd.lists, crowd.walls, crowd.params, i, scratch);
 }
 
 // The pieces of agent i's first attempt: its finite neighbours and walls
@@ -319,7 +292,7 @@ void solve_batched(bool consistent_side, const AgentState& agents, const Neighbo
       for (std::size_t i = range.begin(); i != range.end(); ++i) body(i, wall_ids);
     });
   };
-  each_agent([&](std::size_t i, std::vector<std::uint32_t>&) { crowd.finite[i] = finite_agent(agents, i); });
+  each_agent([&](std::size_t i, std::vector<std::uint32_t>&) { crowd.finite[i] = detail::finite_agent(agents, i); });
   each_agent([&](std::size_t i, std::vector<std::uint32_t>& wall_ids) { counts[i] = piece_count(crowd, i, wall_ids); });
   std::vector<std::uint32_t> order;
   std::vector<Task> tasks;

@@ -8,13 +8,6 @@
 namespace throng::crowd {
 namespace {
 
-double distance_to_segment(const Vec2& p, const Segment2& s) {
-  const Vec2 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
-}
-
 }  // namespace
 
 WallIndex::WallIndex(std::vector<Segment2> walls, double cell_size) : walls_(std::move(walls)), cell_(cell_size) {
@@ -60,7 +53,7 @@ void WallIndex::near(const Vec2& p, double distance, std::vector<std::uint32_t>&
       const std::size_t c = static_cast<std::size_t>(y) * nx_ + x;
       for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
         const std::uint32_t w = cell_walls_[k];
-        if (distance_to_segment(p, walls_[w]) <= distance) out.push_back(w);
+        if (walls_[w].distance(p) <= distance) out.push_back(w);
       }
     }
   std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());

@@ -8,13 +8,6 @@ namespace throng::navmesh {
 
 namespace {
 
-double distance_to_segment(const Vec2& p, const Segment2& s) {
-  const Vec2 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (s.a + t * d)).norm();
-}
-
 // Walls bucketed on a uniform grid so a point only looks at nearby walls.
 class WallGrid {
  public:
@@ -36,7 +29,7 @@ class WallGrid {
         const auto it = buckets_.find(pack(x, y));
         if (it == buckets_.end()) continue;
         for (std::uint32_t i : it->second)
-          if (distance_to_segment(p, walls_[i]) < r) return false;
+          if (walls_[i].distance(p) < r) return false;
       }
     return true;
   }

@@ -15,6 +15,14 @@ struct Segment2 {
   Vec2 b = Vec2::Zero();
   double length() const { return (b - a).norm(); }
   Vec2 direction() const { return b - a; }
+  // The point of the segment closest to p (a, when the segment is a point).
+  Vec2 closest_point(const Vec2& p) const {
+    const Vec2 d = b - a;
+    const double len2 = d.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    return a + t * d;
+  }
+  double distance(const Vec2& p) const { return (closest_point(p) - p).norm(); }
 };
 
 // Axis-aligned box; empty (min > max) until something is added.
