@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -386,6 +387,78 @@ TEST(KineticDelaunay, NeighbourListsAreSortedAndTruncated) {
   const NeighbourLists none = lists_of(graph, 1, NeighbourQuery{0, kInf});
   EXPECT_EQ(none.offsets.size(), crowd.size() + 1);
   EXPECT_TRUE(none.slots.empty());
+}
+
+// Removing agents through remove_slot (as AgentState does: the last agent
+// takes the freed slot) repairs instead of rebuilding, and the lists, which
+// look through the holes, contain every true Delaunay neighbour.
+TEST(KineticDelaunay, RemovedAgentsLeaveHolesThatListsLookThrough) {
+  Crowd crowd = random_crowd(21, 3000, 60.0);
+  Rng rng(22);
+  KineticDelaunay graph;
+  graph.update(crowd.x, crowd.y);
+  std::size_t removed = 0;
+  for (int step = 0; step < 6; ++step) {
+    for (int k = 0; k < 10; ++k) {  // 60 in all: below the rebuild threshold
+      const auto slot = static_cast<std::size_t>(rng.uniform(0, static_cast<double>(crowd.size())));
+      graph.remove_slot(slot);
+      crowd.x[slot] = crowd.x.back();
+      crowd.y[slot] = crowd.y.back();
+      crowd.x.pop_back();
+      crowd.y.pop_back();
+      ++removed;
+    }
+    jiggle(crowd, rng, 0.05);
+    graph.update(crowd.x, crowd.y);
+    ASSERT_EQ(graph.stats().rebuilds, 1u) << "step " << step;
+    const EdgeSet truth = fresh_edges(crowd);
+    const NeighbourLists lists = lists_of(graph, 1);
+    ASSERT_EQ(lists.agent_count(), crowd.size());
+    for (const auto& [i, j] : truth) {
+      const auto list = lists.of(i);
+      EXPECT_NE(std::find(list.begin(), list.end(), j), list.end()) << i << "-" << j << " at step " << step;
+    }
+    for (std::uint32_t i = 0; i < crowd.size(); ++i)
+      for (const std::uint32_t j : lists.of(i)) EXPECT_LT(j, crowd.size());
+    expect_well_formed(crowd, lists_of(graph, 2, NeighbourQuery{8, 5.0}), NeighbourQuery{8, 5.0});
+  }
+  EXPECT_EQ(removed, 60u);
+  // Past the threshold of holes the next update rebuilds, and the lists are
+  // exactly Delaunay again.
+  for (int k = 0; k < 200; ++k) {
+    graph.remove_slot(0);
+    crowd.x[0] = crowd.x.back();
+    crowd.y[0] = crowd.y.back();
+    crowd.x.pop_back();
+    crowd.y.pop_back();
+  }
+  graph.update(crowd.x, crowd.y);
+  EXPECT_EQ(graph.stats().rebuilds, 2u);
+  EXPECT_EQ(edges_of(graph), fresh_edges(crowd));
+}
+
+TEST(KineticDelaunay, RemovingEveryAgentAndAgentsSharingAPoint) {
+  Crowd crowd;
+  for (int i = 0; i < 5; ++i) crowd.add(1.0 + i, 2.0);
+  crowd.add(3.0, 2.0);  // shares agent 2's point
+  KineticDelaunay graph;
+  graph.update(crowd.x, crowd.y);
+  graph.remove_slot(2);  // the shared vertex keeps its other agent
+  crowd.x[2] = crowd.x.back();
+  crowd.y[2] = crowd.y.back();
+  crowd.x.pop_back();
+  crowd.y.pop_back();
+  graph.update(crowd.x, crowd.y);
+  EXPECT_EQ(graph.stats().rebuilds, 1u);
+  EXPECT_EQ(edges_of(graph), fresh_edges(crowd));
+  while (crowd.size() > 0) {
+    graph.remove_slot(crowd.size() - 1);
+    crowd.x.pop_back();
+    crowd.y.pop_back();
+    graph.update(crowd.x, crowd.y);
+    EXPECT_EQ(lists_of(graph, 1).agent_count(), crowd.size());
+  }
+  EXPECT_THROW(graph.remove_slot(0), std::out_of_range);
 }
 
 }  // namespace

@@ -51,6 +51,11 @@ constexpr double kSafeFraction = 0.5;
 constexpr int kMaxPartialMoves = 64;
 constexpr int kMaxHalvings = 24;
 
+// Removed agents leave holes until this many, or 1/kHoleFractionInverse of
+// the vertices, then the next update rebuilds.
+constexpr std::size_t kMinHolesBeforeRebuild = 64;
+constexpr std::size_t kHoleFractionInverse = 32;
+
 // Work is split in fixed blocks, so results never depend on the thread count.
 constexpr std::size_t kBlock = 4096;
 
@@ -199,7 +204,10 @@ struct MeshView {
   const std::uint32_t* vertex_corner;
   const std::uint32_t* slot_vertex;
   const std::uint32_t* slot_begin;  // slots of vertex v: slots[slot_begin[v] .. slot_begin[v + 1])
-  const std::uint32_t* slots;
+  const std::uint32_t* slots;       // no_index: an agent removed since the last rebuild
+  const std::uint32_t* live;        // per vertex: how many of its slots are not removed
+
+  bool is_hole(std::uint32_t v) const { return live[v] == 0; }
 
   // Visits the agent vertices around agent vertex v (its star is closed).
   template <class Visit>
@@ -220,7 +228,31 @@ struct MeshView {
     const double squared = dx * dx + dy * dy;
     if (squared > max_squared) return;
     const auto bits = std::bit_cast<std::uint64_t>(squared);
-    for (std::uint32_t i = slot_begin[w]; i < slot_begin[w + 1]; ++i) candidates.push_back({bits, slots[i]});
+    for (std::uint32_t i = slot_begin[w]; i < slot_begin[w + 1]; ++i)
+      if (slots[i] != no_index) candidates.push_back({bits, slots[i]});
+  }
+
+  // Visits the live agent vertices around live vertex v, looking through
+  // holes: removing a vertex only adds edges between the vertices of its
+  // star, so these are a superset of v's neighbours once the holes are gone.
+  template <class Visit>
+  void for_each_neighbour_through_holes(std::uint32_t v, RingScratch& scratch, const Visit& visit) const {
+    std::uint32_t* const visited = scratch.visited.data();
+    const std::uint32_t stamp = scratch.next_stamp();
+    visited[v] = stamp;
+    scratch.frontier.assign(1, v);
+    while (!scratch.frontier.empty()) {
+      const std::uint32_t u = scratch.frontier.back();
+      scratch.frontier.pop_back();
+      for_each_agent_neighbour(u, [&](std::uint32_t w) {
+        if (visited[w] == stamp) return;
+        visited[w] = stamp;
+        if (is_hole(w))
+          scratch.frontier.push_back(w);
+        else
+          visit(w);
+      });
+    }
   }
 };
 
@@ -266,7 +298,7 @@ void append_slot_neighbours(const MeshView mesh, std::uint32_t slot, const Neigh
   if (v == no_index) return;
   std::size_t room = query.max_neighbours;
   for (std::uint32_t i = mesh.slot_begin[v]; i < mesh.slot_begin[v + 1] && room > 0; ++i) {
-    if (mesh.slots[i] == slot) continue;
+    if (mesh.slots[i] == slot || mesh.slots[i] == no_index) continue;
     out.push_back(mesh.slots[i]);
     --room;
   }
@@ -281,8 +313,10 @@ struct KineticDelaunay::Impl {
   std::vector<std::uint32_t> vertex_corner;      // one corner of each vertex
   std::vector<std::uint32_t> slot_vertex;        // no_index for agents left out
   std::vector<std::uint32_t> vertex_slot_begin;  // slots of vertex v: vertex_slots[begin[v] .. begin[v + 1])
-  std::vector<std::uint32_t> vertex_slots;       // the first is the vertex's owner
+  std::vector<std::uint32_t> vertex_slots;       // the first live one is the vertex's owner
+  std::vector<std::uint32_t> vertex_live;        // per vertex: slots not removed since the rebuild
   std::vector<std::uint32_t> excluded_slots;     // non-finite at the last rebuild
+  std::size_t holes = 0;                         // vertices whose agents were all removed
   Point frame_centre;
   double safe_half = 0;
   bool built = false;
@@ -300,7 +334,13 @@ struct KineticDelaunay::Impl {
   std::size_t vertex_count() const { return mesh.points.size(); }
   std::size_t triangle_count() const { return mesh.corner_vertex.size() / 3; }
   const Point& point_at(std::uint32_t corner) const { return mesh.points[mesh.corner_vertex[corner]]; }
-  std::uint32_t owner(std::uint32_t v) const { return vertex_slots[vertex_slot_begin[v]]; }
+  // The first live slot at v (v must not be a hole).
+  std::uint32_t owner(std::uint32_t v) const {
+    std::uint32_t i = vertex_slot_begin[v];
+    while (vertex_slots[i] == no_index) ++i;
+    return vertex_slots[i];
+  }
+  bool is_hole(std::uint32_t v) const { return vertex_live[v] == 0; }
 
   bool is_ccw(std::size_t triangle) const {
     const auto c = static_cast<std::uint32_t>(3 * triangle);
@@ -349,7 +389,8 @@ struct KineticDelaunay::Impl {
             .vertex_corner = vertex_corner.data(),
             .slot_vertex = slot_vertex.data(),
             .slot_begin = vertex_slot_begin.data(),
-            .slots = vertex_slots.data()};
+            .slots = vertex_slots.data(),
+            .live = vertex_live.data()};
   }
   bool corner_is_consistent(std::uint32_t corner) const;
 };
@@ -387,6 +428,11 @@ void KineticDelaunay::Impl::index_slots() {
   std::vector<std::uint32_t> fill(vertex_slot_begin.begin(), vertex_slot_begin.end() - 1);
   for (std::size_t s = 0; s < agent_count(); ++s)
     if (slot_vertex[s] != no_index) vertex_slots[fill[slot_vertex[s]]++] = static_cast<std::uint32_t>(s);
+  vertex_live.resize(vertex_count());
+  for (std::size_t v = 0; v < vertex_count(); ++v) vertex_live[v] = vertex_slot_begin[v + 1] - vertex_slot_begin[v];
+  // Frame vertices have no agent but are no holes.
+  for (std::uint32_t v = 0; v < frame_vertex_count && v < vertex_count(); ++v) vertex_live[v] = 1;
+  holes = 0;
 }
 
 void KineticDelaunay::Impl::index_vertex_corners() {
@@ -415,11 +461,12 @@ bool KineticDelaunay::Impl::move_all(std::span<const double> x, std::span<const 
     if (is_finite(x[s], y[s])) return false;
   previous = mesh.points;
   for (std::uint32_t v = frame_vertex_count; v < vertex_count(); ++v) {
+    if (is_hole(v)) continue;  // stays where its agent left
     const std::uint32_t o = owner(v);
     const Point p{x[o], y[o]};
     if (!(std::abs(p.x - frame_centre.x) < safe_half && std::abs(p.y - frame_centre.y) < safe_half)) return false;
-    for (std::uint32_t i = vertex_slot_begin[v] + 1; i < vertex_slot_begin[v + 1]; ++i)
-      if (!(Point{x[vertex_slots[i]], y[vertex_slots[i]]} == p)) return false;
+    for (std::uint32_t i = vertex_slot_begin[v]; i < vertex_slot_begin[v + 1]; ++i)
+      if (vertex_slots[i] != no_index && !(Point{x[vertex_slots[i]], y[vertex_slots[i]]} == p)) return false;
     mesh.points[v] = p;
   }
   return true;
@@ -570,6 +617,38 @@ void KineticDelaunay::update(std::span<const double> x, std::span<const double> 
 
 void KineticDelaunay::invalidate() { impl_->built = false; }
 
+void KineticDelaunay::remove_slot(std::size_t slot) {
+  Impl& impl = *impl_;
+  if (slot >= impl.agent_count()) throw std::out_of_range("KineticDelaunay::remove_slot: no such slot");
+  const auto removed = static_cast<std::uint32_t>(slot);
+  const auto last = static_cast<std::uint32_t>(impl.agent_count() - 1);
+  if (impl.built) {
+    const std::uint32_t v = impl.slot_vertex[removed];
+    if (v == no_index) {
+      std::erase(impl.excluded_slots, removed);
+    } else {
+      for (std::uint32_t i = impl.vertex_slot_begin[v]; i < impl.vertex_slot_begin[v + 1]; ++i)
+        if (impl.vertex_slots[i] == removed) impl.vertex_slots[i] = no_index;
+      if (--impl.vertex_live[v] == 0) ++impl.holes;
+    }
+    if (last != removed) {  // the last agent takes the freed slot
+      const std::uint32_t w = impl.slot_vertex[last];
+      if (w == no_index) {
+        std::replace(impl.excluded_slots.begin(), impl.excluded_slots.end(), last, removed);
+      } else {
+        for (std::uint32_t i = impl.vertex_slot_begin[w]; i < impl.vertex_slot_begin[w + 1]; ++i)
+          if (impl.vertex_slots[i] == last) impl.vertex_slots[i] = removed;
+      }
+    }
+    // Holes make lists dearer and stay in the way of the flips: past a
+    // fraction of the vertices a rebuild is cheaper.
+    if (impl.holes > std::max<std::size_t>(kMinHolesBeforeRebuild, impl.vertex_count() / kHoleFractionInverse))
+      impl.built = false;
+  }
+  impl.slot_vertex[removed] = impl.slot_vertex[last];
+  impl.slot_vertex.pop_back();
+}
+
 // Lists are computed per vertex, in the spatially coherent vertex order
 // whatever the slot order, then handed to the slots at each vertex.
 void KineticDelaunay::neighbours(std::size_t rings, const NeighbourQuery& query, NeighbourLists& out) const {
@@ -586,20 +665,29 @@ void KineticDelaunay::neighbours(std::size_t rings, const NeighbourQuery& query,
       RingScratch& scratch = buffers.scratch.local();
       scratch.prepare(vertices);
       return [&](std::size_t v, std::vector<std::uint32_t>& list) {
-        if (!none && is_agent_vertex(static_cast<std::uint32_t>(v)))
+        if (!none && is_agent_vertex(static_cast<std::uint32_t>(v)) && !mesh.is_hole(static_cast<std::uint32_t>(v)))
           append_vertex_neighbours(mesh, static_cast<std::uint32_t>(v), rings, query, for_each_neighbour, scratch,
                                    list);
       };
     });
   };
-  if (rings <= 1) {  // straight from the stars
+  if (rings <= 1 && impl.holes == 0) {  // straight from the stars
     vertex_lists_by([mesh](std::uint32_t v, const auto& visit) { mesh.for_each_agent_neighbour(v, visit); });
   } else {
-    Rows& adjacency = buffers.adjacency;  // each star walked once, not once per vertex reaching it
+    // Each star walked once, not once per vertex reaching it; holes looked through.
+    Rows& adjacency = buffers.adjacency;
+    tbb::enumerable_thread_specific<RingScratch> hole_scratch;
     parallel_rows(vertices, buffers.blocks, adjacency.begin, adjacency.items, [&] {
+      RingScratch& scratch = hole_scratch.local();
+      scratch.prepare(vertices);
       return [&](std::size_t v, std::vector<std::uint32_t>& row) {
-        if (is_agent_vertex(static_cast<std::uint32_t>(v)))
-          mesh.for_each_agent_neighbour(static_cast<std::uint32_t>(v), [&](std::uint32_t w) { row.push_back(w); });
+        const auto u = static_cast<std::uint32_t>(v);
+        if (!is_agent_vertex(u) || mesh.is_hole(u)) return;
+        const auto add = [&](std::uint32_t w) { row.push_back(w); };
+        if (impl.holes == 0)
+          mesh.for_each_agent_neighbour(u, add);
+        else
+          mesh.for_each_neighbour_through_holes(u, scratch, add);
       };
     });
     const std::uint32_t* const begin = adjacency.begin.data();

@@ -3,7 +3,8 @@
 // move a fraction of their spacing per step, so the previous triangulation
 // is nearly Delaunay for the new positions: it is repaired by edge flips
 // (exact predicates) and rebuilt from scratch (CGAL) only when a triangle
-// would fold over, the agent count changes, or an agent leaves the frame.
+// would fold over, agents are added, or an agent leaves the frame; agents
+// removed through remove_slot leave holes until the next rebuild.
 
 #include "throng/crowd/neighbours.hpp"
 
@@ -33,6 +34,12 @@ class KineticDelaunay {
   void update(std::span<const double> x, std::span<const double> y);
   // Forces a CGAL rebuild on the next update (used to benchmark against it).
   void invalidate();
+  // Forgets the agent in `slot` and moves the last slot's agent into it, as
+  // AgentState::remove_slot does, so that the next update takes positions
+  // one shorter without a rebuild: the removed agent's vertex stays where it
+  // was as a hole that neighbour lists look through, until enough holes make
+  // the next update rebuild.
+  void remove_slot(std::size_t slot);
 
   // Agents sharing a Delaunay edge with each agent (rings = 1), or within two
   // edges (rings = 2); sorted nearest first, at most query.max_neighbours,
