@@ -67,8 +67,21 @@ TEST(Clearance, AnOverlappingPairMayPartButNotCloseIn) {
   EXPECT_EQ(enforce_clearance(agents, nullptr, kDt, apart).slowed, 0u);
   std::vector<Vec2> closer{{0.5, 0}, {0, 0}};
   const ClearanceStats stats = enforce_clearance(agents, nullptr, kDt, closer);
-  EXPECT_EQ(stats.stopped, 2u);
+  EXPECT_EQ(stats.stopped, 1u);  // the one closing in; the other stands anyway
   EXPECT_EQ(closer[0], Vec2::Zero());
+  EXPECT_EQ(closer[1], Vec2::Zero());
+}
+
+// The head of a queue walking away is never slowed by someone pushing from
+// behind faster than it walks: only the pusher yields.
+TEST(Clearance, OnlyTheAgentClosingInYields) {
+  const AgentState agents = crowd_of({{0, 0}, {0.5, 0}});  // touching
+  std::vector<Vec2> v{{1.5, 0}, {1.0, 0}};                 // 0 pushes 1, which walks away
+  const ClearanceStats stats = enforce_clearance(agents, nullptr, kDt, v);
+  EXPECT_EQ(v[1], Vec2(1.0, 0));
+  EXPECT_LE(v[0].x(), 1.0 + 1e-9);  // no faster than the head: never closer than touching
+  EXPECT_GE((Vec2(0.5, 0) + v[1] * kDt - v[0] * kDt).norm(), 0.5 - 1e-9);
+  EXPECT_EQ(stats.slowed, 1u);
 }
 
 TEST(Clearance, WallsStopAgentsShortOfTheirRadius) {

@@ -144,6 +144,8 @@ ClearanceStats enforce_clearance(const AgentState& agents, const WallIndex* wall
   // Each agent takes the earliest contact over its own list: a pair is
   // seen from both sides with the same numbers (d and w only change sign),
   // so both agents agree, and the result does not depend on the threads.
+  // A pair in conflict approaches, so at least one of the two moves towards
+  // the other and slows down.
   std::vector<double> factor(n, 1.0), wanted(n);
   const auto conflicts = [&](std::vector<double>& out) {
     std::vector<char> conflicted(n, 0);
@@ -155,7 +157,11 @@ ClearanceStats enforce_clearance(const AgentState& agents, const WallIndex* wall
           const Vec2 d(agents.px[j] - agents.px[i], agents.py[j] - agents.py[i]);
           const Vec2 w = velocity[j] * factor[j] - velocity[i] * factor[i];
           const double t = first_contact(d, w, agents.radius[i] + agents.radius[j]);
-          if (t < dt) f = std::min(f, factor[i] * (t / dt) * kShrink), conflicted[i] = 1;
+          if (t >= dt) continue;
+          conflicted[i] = 1;
+          // Only an agent moving towards the other yields: slowing one that
+          // walks away would let whoever pushes from behind stop a queue's head.
+          if (velocity[i].dot(d) * factor[i] > 0) f = std::min(f, factor[i] * (t / dt) * kShrink);
         }
         if (i < near_walls.size())
           for (std::uint32_t wall : near_walls[i]) {

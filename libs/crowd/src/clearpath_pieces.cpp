@@ -63,8 +63,11 @@ Piece agent_piece(const SelfAgent& self, const Disc& other, const PieceOptions& 
   if (d <= R) {
     // Already overlapping (ClearPath-2's collision resolution; ClearPath-1
     // uses it too as a safety net): each agent takes half of the escape.
+    // Inside the comfort margin only approaching is forbidden: demanding an
+    // escape there too would leave no velocity at all to agents pressed
+    // together in a queue, and the whole queue would stand.
     const Vec2 u = d > kCoincident ? Vec2(p / d) : Vec2(-coincident_direction(relative));
-    return overlap_piece(apex, u, R - d, 2.0, options.dt, self.max_speed);
+    return overlap_piece(apex, u, std::max(0.0, R - options.margin - d), 2.0, options.dt, self.max_speed);
   }
 
   const Vec2 u = p / d;
@@ -116,7 +119,8 @@ Piece wall_piece(const SelfAgent& self, const Segment2& wall, const PieceOptions
       const Vec2 n = len2 > 0 ? Vec2(perp(ab) / std::sqrt(len2)) : Vec2::UnitX();
       towards = n.dot(self.velocity) >= 0 ? n : Vec2(-n);
     }
-    return overlap_piece(Vec2::Zero(), towards, r - dist, 1.0, options.dt, self.max_speed);
+    return overlap_piece(Vec2::Zero(), towards, std::max(0.0, r - options.margin - dist), 1.0, options.dt,
+                         self.max_speed);
   }
 
   // Tangents from the agent to the capsule wall ⊕ disc(r): the extreme of
