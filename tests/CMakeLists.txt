@@ -31,6 +31,9 @@ throng_add_test(crowd_delaunay_tests unit SOURCES crowd/kinetic_delaunay_test.cp
 throng_add_test(crowd_world_tests unit SOURCES crowd/open_world_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_pclearpath_tests unit SOURCES crowd/pclearpath_test.cpp LIBS throng::crowd)
 throng_add_test(scenario_tests unit SOURCES scenario/scene_test.cpp LIBS throng::scenario)
+throng_add_test(scenario_output_tests unit
+  SOURCES scenario/trajectory_file_test.cpp scenario/trajectory_export_test.cpp
+  LIBS throng::scenario SQLite::SQLite3)
 throng_add_test(render_tests unit
   SOURCES render/top_down_test.cpp render/png_test.cpp
   LIBS throng::render)

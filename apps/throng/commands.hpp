@@ -5,6 +5,8 @@
 #include "throng/mesh/load_model.hpp"
 #include "throng/navmesh/bake_params.hpp"
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -89,7 +91,26 @@ struct PathOptions {
 };
 int run_path(const PathOptions& options);
 
-// run, render: parsed loosely until their issues land.
+struct RunOptions {
+  std::filesystem::path scene;
+  std::optional<std::filesystem::path> output;  // default runs/<scene>-<timestamp>
+  // Overrides of the scene file's values.
+  std::optional<int> threads;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> local_model;
+  std::optional<std::uint64_t> max_steps;
+  std::optional<std::size_t> agents;
+  std::optional<std::size_t> every;  // record a frame every N steps
+  bool csv = false, sqlite = false;
+  bool no_trajectories = false;
+  std::optional<std::filesystem::path> cache_dir;
+  bool no_cache = false;
+  bool json = false;  // print summary.json on stdout
+  std::optional<std::string> picture_box;  // "X0,Y0;X1,Y1": also final-detail.png of that box
+};
+int run_run(const RunOptions& options);
+
+// render: parsed loosely until its issue lands.
 int run_pending(const std::string& command);
 
 }  // namespace throng::app

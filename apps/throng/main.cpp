@@ -6,6 +6,7 @@
 #include "throng/core/error.hpp"
 #include "throng/core/log.hpp"
 
+#include <cstdlib>
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -100,7 +101,27 @@ int run(int argc, char** argv) {
   path_cmd->add_option("--size", path.png_size, "Longest side of the picture in pixels")
       ->check(CLI::Range(16, 16384))
       ->default_val(1600);
-  add_pending(app, "run", "Run a scene: move its crowd and write trajectories and a summary", ignored);
+  app::RunOptions run_options;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scene: move its crowd and write trajectories and a summary");
+  run_cmd->add_option("scene", run_options.scene, "Scene file (TOML; see docs/scene-format.md)")->required();
+  run_cmd->add_option("-o,--output", run_options.output, "Run directory (default runs/<scene>-<UTC timestamp>)");
+  run_cmd->add_option("--threads", run_options.threads, "Worker threads (0: every core); overrides the scene")
+      ->check(CLI::Range(0, 1024));
+  run_cmd->add_option("--seed", run_options.seed, "Random seed; overrides the scene");
+  run_cmd->add_option("--model", run_options.local_model, "Local model: clearpath1, clearpath2, orca or reactive");
+  run_cmd->add_option("--max-steps", run_options.max_steps, "Stop after this many steps at the latest")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--agents", run_options.agents, "Total agents: scales every spawner's count")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_option("--every", run_options.every, "Record a trajectory frame every N steps (default: the scene's)")
+      ->check(CLI::PositiveNumber);
+  run_cmd->add_flag("--csv", run_options.csv, "Also write trajectories.csv (frame,time,id,x,y,z,vx,vy)");
+  run_cmd->add_flag("--sqlite", run_options.sqlite, "Also write trajectories.sqlite (JuPedSim's layout, for PedPy)");
+  run_cmd->add_flag("--no-trajectories", run_options.no_trajectories, "Do not write trajectories.bin");
+  run_cmd->add_option("--cache", run_options.cache_dir, "Where baked navmeshes are cached (default ~/.cache/throng)");
+  run_cmd->add_flag("--no-cache", run_options.no_cache, "Bake the model again and do not cache it");
+  run_cmd->add_flag("--json", run_options.json, "Print summary.json instead of the short summary");
+  run_cmd->add_option("--picture-box", run_options.picture_box, "Also draw final-detail.png of the box 'X0,Y0;X1,Y1'");
   add_pending(app, "render", "Render a finished run to PNG frames or a video", ignored);
   app::BenchOptions bench;
   bench.recast_exe = THRONG_RECAST_BAKE_EXE;
@@ -145,6 +166,7 @@ int run(int argc, char** argv) {
   if (bake_cmd->parsed()) return app::run_bake(bake);
   if (bench_cmd->parsed()) return app::run_bench(bench);
   if (path_cmd->parsed()) return app::run_path(path);
+  if (run_cmd->parsed()) return app::run_run(run_options);
   for (CLI::App* sub : app.get_subcommands()) return app::run_pending(sub->get_name());
   return app::exit_bad_usage;
 }
@@ -152,6 +174,9 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Scenes name generated models (stadium, city) by file name: they are
+  // found in this build's asset directory unless the user points elsewhere.
+  if (!std::getenv("THRONG_ASSET_PATH")) setenv("THRONG_ASSET_PATH", THRONG_DEFAULT_GENERATED_ASSETS, 0);
   // Every failure ends as one "error:" line and an exit code, never as an
   // uncaught exception.
   try {

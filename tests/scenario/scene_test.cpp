@@ -265,7 +265,7 @@ time_series = false
   EXPECT_EQ(std::get<CircleRegion>(ring.region).radius, 20.0);
   EXPECT_EQ(ring.count, 50u);
   ASSERT_TRUE(ring.goal.rule);
-  EXPECT_EQ(*ring.goal.rule, (RuleGoal{GoalRule::mirror, Vec2(0, 0), MirrorAxis::y, 4}));
+  EXPECT_EQ(*ring.goal.rule, (RuleGoal{GoalRule::mirror, Vec2(0, 0), MirrorAxis::y, 4, std::nullopt, 0}));
 
   EXPECT_EQ(s.agent_count(), 60u + 2 + 6 + 50);
   EXPECT_FALSE(s.output.trajectories);
@@ -865,9 +865,9 @@ TEST(SceneRegions, PolygonProblems) {
 }
 
 TEST(SceneRegions, RulesAndLayouts) {
-  const RuleGoal antipode{GoalRule::antipode, Vec2(1, 1), MirrorAxis::x, 1};
+  const RuleGoal antipode{GoalRule::antipode, Vec2(1, 1), MirrorAxis::x, 1, std::nullopt, 0};
   EXPECT_EQ(rule_waypoints(antipode, Vec2(3, 0)), std::vector<Vec2>{Vec2(-1, 2)});
-  const RuleGoal mirror{GoalRule::mirror, Vec2(0, 0), MirrorAxis::y, 3};
+  const RuleGoal mirror{GoalRule::mirror, Vec2(0, 0), MirrorAxis::y, 3, std::nullopt, 0};
   EXPECT_EQ(rule_waypoints(mirror, Vec2(2, 5)), (std::vector<Vec2>{Vec2(2, -5), Vec2(2, 5), Vec2(2, -5)}));
   const std::vector<Vec2> grid = grid_positions(GridRegion{Vec2(1, 2), 2, 3, 0.5});
   ASSERT_EQ(grid.size(), 6u);

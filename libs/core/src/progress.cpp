@@ -37,6 +37,7 @@ void ProgressBar::draw(std::size_t done) {
                width - filled, "", static_cast<int>(fraction * 100), done, total_);
   if (!unit_.empty()) std::fprintf(stderr, " %.1f %s/s", rate, unit_.c_str());
   if (fraction > 0 && fraction < 1) std::fprintf(stderr, " eta %.0fs", elapsed * (1 - fraction) / fraction);
+  if (!note_.empty()) std::fprintf(stderr, " %s", note_.c_str());
   std::fprintf(stderr, "\033[K");
   std::fflush(stderr);
 }

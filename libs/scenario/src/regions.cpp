@@ -66,6 +66,7 @@ std::vector<Vec2> circle_positions(const CircleRegion& circle, std::size_t count
 }
 
 std::vector<Vec2> rule_waypoints(const RuleGoal& rule, const Vec2& start) {
+  if (rule.rule == GoalRule::random) throw std::logic_error("rule_waypoints: a random goal needs the navmesh");
   Vec2 target = 2 * rule.centre - start;
   if (rule.rule == GoalRule::mirror) {
     target = start;

@@ -30,6 +30,9 @@ void read_floor(const TomlTable& table, std::optional<double>& z, std::optional<
 std::string read_name(const TomlTable& table, const std::vector<std::string>& taken, const std::string& fallback = {});
 // A path key resolved against the scene file's folder, which must exist.
 std::filesystem::path read_existing_path(const TomlTable& table, std::string_view key);
+// The directories of $THRONG_ASSET_PATH (colon-separated), where relative
+// paths not found beside the scene file are looked up.
+std::vector<std::filesystem::path> asset_search_path();
 
 // A string key that must be one of `options`.
 template <class E>

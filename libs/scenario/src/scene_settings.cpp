@@ -3,6 +3,8 @@
 #include "scene_reading.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <string_view>
 #include <stdexcept>
 
 namespace throng::scenario::detail {
@@ -107,14 +109,38 @@ std::string read_name(const TomlTable& t, const std::vector<std::string>& taken,
   return result;
 }
 
+std::vector<std::filesystem::path> asset_search_path() {
+  std::vector<std::filesystem::path> dirs;
+  const char* value = std::getenv("THRONG_ASSET_PATH");
+  if (!value) return dirs;
+  std::string_view rest(value);
+  while (!rest.empty()) {
+    const std::size_t colon = rest.find(':');
+    const std::string_view dir = rest.substr(0, colon);
+    if (!dir.empty()) dirs.emplace_back(std::string(dir));
+    if (colon == std::string_view::npos) break;
+    rest.remove_prefix(colon + 1);
+  }
+  return dirs;
+}
+
 std::filesystem::path read_existing_path(const TomlTable& t, std::string_view key) {
   const std::optional<std::string> text = t.text(key);
   if (!text) t.fail(key, "expected a path");
   if (text->empty()) t.fail(key, "must not be empty");
   std::filesystem::path path(*text);
-  // Relative to the scene file, so that a scene runs from any directory.
-  if (path.is_relative()) path = (t.file().parent_path() / path).lexically_normal();
   std::error_code ec;
+  if (path.is_relative()) {
+    // Relative to the scene file, so that a scene runs from any directory;
+    // then in the asset directories (generated models live in the build).
+    const std::filesystem::path beside = (t.file().parent_path() / path).lexically_normal();
+    if (std::filesystem::is_regular_file(beside, ec)) return beside;
+    for (const std::filesystem::path& dir : asset_search_path()) {
+      const std::filesystem::path found = (dir / path).lexically_normal();
+      if (std::filesystem::is_regular_file(found, ec)) return found;
+    }
+    t.fail(key, "no such file: " + beside.string() + " (nor in $THRONG_ASSET_PATH)");
+  }
   if (!std::filesystem::is_regular_file(path, ec)) t.fail(key, "no such file: " + path.string());
   return path;
 }

@@ -153,10 +153,19 @@ Release read_release(const TomlTable& t) {
 
 RuleGoal read_rule(const TomlTable& t) {
   const TomlTable r = *t.subtable("rule");
-  r.allow_only({"kind", "centre", "axis", "legs"});
+  r.allow_only({"kind", "centre", "axis", "legs", "box", "min_distance"});
   RuleGoal rule;
-  if (!r.has("kind")) r.fail("kind", "required: \"antipode\" or \"mirror\"");
-  rule.rule = read_choice(r, "kind", {{"antipode", GoalRule::antipode}, {"mirror", GoalRule::mirror}}, rule.rule);
+  if (!r.has("kind")) r.fail("kind", "required: \"antipode\", \"mirror\" or \"random\"");
+  rule.rule = read_choice(
+      r, "kind", {{"antipode", GoalRule::antipode}, {"mirror", GoalRule::mirror}, {"random", GoalRule::random}},
+      rule.rule);
+  const bool random = rule.rule == GoalRule::random;
+  for (std::string_view key : {"box", "min_distance"})
+    if (r.has(key) && !random) r.fail(key, "only a random goal has " + std::string(key));
+  for (std::string_view key : {"centre", "legs"})
+    if (r.has(key) && random) r.fail(key, "a random goal has no " + std::string(key));
+  if (r.has("box")) rule.area = read_box(r, "box");
+  if (const auto d = r.positive("min_distance", false)) rule.min_distance = *d;
   rule.centre = r.point("centre").value_or(rule.centre);
   if (r.has("axis") && rule.rule != GoalRule::mirror) r.fail("axis", "only a mirror has an axis");
   rule.axis = read_choice(r, "axis", {{"x", MirrorAxis::x}, {"y", MirrorAxis::y}}, rule.axis);

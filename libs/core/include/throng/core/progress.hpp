@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 
 #include "throng/core/timer.hpp"
 
@@ -17,12 +18,14 @@ class ProgressBar {
   ProgressBar& operator=(const ProgressBar&) = delete;
 
   void update(std::size_t done);
+  // Text shown after the counts (e.g. "812 agents left"), from the next redraw on.
+  void set_note(std::string note) { note_ = std::move(note); }
   void finish();
   bool active() const { return active_; }
 
  private:
   void draw(std::size_t done);
-  std::string label_, unit_;
+  std::string label_, unit_, note_;
   std::size_t total_;
   bool active_;
   bool finished_ = false;

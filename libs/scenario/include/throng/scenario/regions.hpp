@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -75,7 +76,10 @@ std::vector<Vec2> circle_positions(const CircleRegion& circle, std::size_t count
 // The goal rules of the open scenarios: "antipode" p → 2c − p (Circle,
 // 4-Streams, Dense); "mirror" flips one coordinate about the centre
 // (Back-and-Forth: axis x, x → 2cx − x).
-enum class GoalRule { antipode, mirror };
+// "random" (city scenes): a navigable point drawn per agent in `area` (the
+// spawner's box when not given), at least `min_distance` from the start;
+// the runtime draws it, as it needs the navmesh.
+enum class GoalRule { antipode, mirror, random };
 enum class MirrorAxis { x, y };
 
 struct RuleGoal {
@@ -83,11 +87,13 @@ struct RuleGoal {
   Vec2 centre = Vec2::Zero();       // [m]
   MirrorAxis axis = MirrorAxis::x;  // mirror only: the coordinate that flips
   int legs = 1;                     // [Limit: >= 1] walks alternately to the target and back to the start
+  std::optional<BoxRegion> area;    // random only
+  double min_distance = 0;          // [m] random only [Limit: >= 0]
   friend bool operator==(const RuleGoal&, const RuleGoal&) = default;
 };
 
 // The waypoints of an agent starting at `start`: target, start, target, ...
-// (`legs` of them); the last is the final goal.
+// (`legs` of them); the last is the final goal. Antipode and mirror only.
 std::vector<Vec2> rule_waypoints(const RuleGoal& rule, const Vec2& start);
 
 }  // namespace throng::scenario

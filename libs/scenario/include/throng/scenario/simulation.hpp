@@ -1,0 +1,118 @@
+#pragma once
+// The runtime: one scene's crowd, stepped (DESIGN.md §1). Per step:
+// releases due spawns; plans paths for agents whose goal changed or that
+// left their corridor (one Dijkstra field per goal and radius class, shared
+// by every agent going there; hierarchical A* for per-agent destinations);
+// preferred velocities from the funnel-cone (visual_direction); the
+// neighbour graph (kinetic Delaunay, filtered by walls); the local model;
+// integration, cell relocation, goals reached, exits removed. Agents that
+// make no progress for stuck_after_s are counted as stuck (and keep trying).
+// The same scene and seed give identical trajectories whatever the thread
+// count: every parallel loop writes only its own agent's data.
+
+#include "throng/crowd/agent_state.hpp"
+#include "throng/crowd/avoidance.hpp"
+#include "throng/crowd/collisions.hpp"
+#include "throng/scenario/scene.hpp"
+#include "throng/scenario/scene_world.hpp"
+#include "throng/scenario/trajectory_file.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace throng::scenario {
+
+// Wall-clock seconds of one step's phases.
+struct StepTimes {
+  double spawning_s = 0;
+  double planning_s = 0;      // paths and preferred velocities
+  double neighbours_s = 0;
+  double avoidance_s = 0;     // the local model
+  double integration_s = 0;   // integration, relocation, goals, exits
+  double metrics_s = 0;       // collision and clearance counts
+  double total() const {
+    return spawning_s + planning_s + neighbours_s + avoidance_s + integration_s + metrics_s;
+  }
+};
+
+struct StepReport {
+  std::uint64_t step = 0;   // steps done, this one included
+  double time_s = 0;        // simulated time after the step
+  std::size_t in_crowd = 0; // agents being simulated (standing exited agents included)
+  std::size_t paths_planned = 0;
+  std::size_t exited_now = 0;
+  crowd::CollisionCount collisions;  // after the step (when counted)
+  crowd::AvoidanceStats avoidance;
+  StepTimes times;
+};
+
+// Run totals; counts always add up: spawned = exited + stuck + remaining.
+struct RunCounts {
+  std::size_t to_spawn = 0;  // agents the scene will release in all
+  std::size_t spawned = 0;
+  std::size_t exited = 0;     // reached their final goal
+  std::size_t stuck = 0;      // in the crowd, no progress for stuck_after_s
+  std::size_t remaining = 0;  // in the crowd, still walking
+};
+
+struct RunMetrics {
+  std::size_t collisions = 0;        // agent pair-steps closer than r_i + r_j − 1e-4 m
+  std::size_t wall_penetrations = 0; // agent-steps closer than r − 1e-4 m to a wall
+  double max_penetration_m = 0;
+  double min_clearance_m = 1e300;    // smallest surface gap seen (< 0: overlap); huge when never measured
+  double speed_sum = 0;              // over agent-steps of walking agents [m/s]
+  std::size_t speed_samples = 0;
+  double mean_speed_mps() const { return speed_samples ? speed_sum / static_cast<double>(speed_samples) : 0; }
+};
+
+struct SimulationOptions {
+  bool count_collisions = true;  // per step; off only for speed measurements
+};
+
+class Simulation {
+ public:
+  // Places every agent the scene spawns (positions, profiles, goals) and
+  // checks that each can reach its goals. Throws InputError naming the scene
+  // file's line and key when a spawn region has no navigable room for its
+  // agents or a goal cannot be reached from it. `world` must outlive this.
+  Simulation(const SceneSpec& scene, const SceneWorld& world, SimulationOptions options = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  StepReport step();
+  // The scene's stop condition or its step cap was met.
+  bool finished() const;
+
+  std::uint64_t steps() const;
+  double time_s() const;
+  const RunCounts& counts() const;
+  const RunMetrics& metrics() const;
+  // Time the last agent reached its final goal; negative while some agent
+  // has not (or none was spawned).
+  double evacuation_time_s() const;
+  // Per scene goal (scene order): agents that finished there.
+  const std::vector<std::size_t>& finished_at_goal() const;
+  // Agents that finished at a per-agent destination (random rule) or rule waypoint.
+  std::size_t finished_at_points() const;
+
+  const crowd::AgentState& agents() const;
+  // The crowd now, sorted by id.
+  TrajectoryFrame frame() const;
+  // Every agent spawned so far, by id, with its fate so far.
+  std::vector<TrajectoryAgent> agent_table() const;
+  // Ids of agents counted as stuck now, with their positions.
+  std::vector<std::pair<std::uint32_t, Vec2>> stuck_agents() const;
+
+  const SceneSpec& scene() const;
+  const SceneWorld& world() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace throng::scenario

@@ -1,0 +1,268 @@
+#include "throng/scenario/run_output.hpp"
+
+#include "throng/core/error.hpp"
+#include "throng/crowd/avoidance.hpp"
+#include "throng/navmesh/cells.hpp"
+
+#include <nlohmann/json.hpp>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <optional>
+
+namespace throng::scenario {
+namespace {
+
+constexpr double kSeriesInterval = 1.0;  // [s] of simulated time per time-series row
+constexpr double kOpenMargin = 5.0;      // [m] around an open scene's walls and agents
+
+// The wall edges of the cells, chained into loops. Cells are counter-
+// clockwise, so the outer boundary of a region comes out counter-clockwise
+// and its holes clockwise.
+std::vector<Polygon2> wall_loops(const navmesh::CellMesh& mesh) {
+  std::multimap<std::uint32_t, std::uint32_t> next;  // wall edge a -> b
+  for (const navmesh::ConvexCell& cell : mesh.cells)
+    for (std::size_t e = 0; e < cell.vertices.size(); ++e)
+      if (cell.edge_portal[e] == navmesh::CellMesh::no_portal)
+        next.emplace(cell.vertices[e], cell.vertices[(e + 1) % cell.vertices.size()]);
+  std::vector<Polygon2> loops;
+  while (!next.empty()) {
+    const std::uint32_t start = next.begin()->first;
+    Polygon2 loop;
+    std::uint32_t at = start;
+    while (true) {
+      const auto it = next.find(at);
+      if (it == next.end()) break;
+      loop.vertices.push_back(mesh.vertices[at]);
+      at = it->second;
+      next.erase(it);
+      if (at == start) break;
+    }
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+std::string format_fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+}  // namespace
+
+WalkableArea walkable_area(const SceneWorld& world, const crowd::AgentState& agents) {
+  WalkableArea area;
+  if (world.open()) {
+    Aabb2 box = world.bounds;
+    for (std::size_t i = 0; i < agents.size(); ++i) box.add(Vec2(agents.px[i], agents.py[i]));
+    if (box.empty()) box.add(Vec2::Zero());
+    const Vec2 margin(kOpenMargin, kOpenMargin);
+    area.outer.push_back(box_polygon({box.min - margin, box.max + margin}));
+    area.holes.emplace_back();
+    return area;
+  }
+  std::vector<Polygon2> holes;
+  for (Polygon2& loop : wall_loops(world.navmesh->cells)) {
+    if (loop.signed_area() > 0)
+      area.outer.push_back(std::move(loop));
+    else
+      holes.push_back(std::move(loop));
+  }
+  area.holes.resize(area.outer.size());
+  for (Polygon2& hole : holes) {  // to the smallest outer loop holding it
+    std::optional<std::size_t> best;
+    for (std::size_t k = 0; k < area.outer.size(); ++k)
+      if (in_area(area.outer[k], hole.vertices[0]) &&
+          (!best || area.outer[k].area() < area.outer[*best].area()))
+        best = k;
+    if (best) area.holes[*best].push_back(std::move(hole));
+  }
+  return area;
+}
+
+struct RunRecorder::Impl {
+  const Simulation& simulation;
+  RunOutputOptions options;
+  std::unique_ptr<TrajectoryWriter> binary;
+  std::unique_ptr<TrajectoryCsvWriter> csv;
+  std::unique_ptr<TrajectorySqliteWriter> sqlite;
+  std::ofstream over_time, exit_flow;
+  std::vector<std::size_t> exits_before;
+  double next_series_s = kSeriesInterval;
+  double series_start_s = 0;
+  StepTimes totals;
+  std::size_t steps = 0;
+  std::size_t paths = 0;
+  crowd::AvoidanceStats avoidance;
+
+  Impl(const Simulation& s, RunOutputOptions o) : simulation(s), options(std::move(o)) {}
+
+  std::ofstream open_text(const std::string& name) {
+    std::ofstream out(options.dir / name);
+    if (!out) throw InputError(options.dir / name, "cannot create the file");
+    return out;
+  }
+
+  void write_frame() {
+    if (!binary && !csv && !sqlite) return;
+    const TrajectoryFrame frame = simulation.frame();
+    if (binary) binary->write(frame);
+    if (csv) csv->write(frame);
+    if (sqlite) sqlite->write(frame);
+  }
+
+  void write_series_row() {
+    const RunCounts& c = simulation.counts();
+    over_time << format_fixed(simulation.time_s(), 2) << ',' << c.spawned << ',' << c.exited << ',' << c.stuck << ','
+              << c.remaining << '\n';
+    const std::vector<std::size_t>& at_goal = simulation.finished_at_goal();
+    const double span = simulation.time_s() - series_start_s;
+    exit_flow << format_fixed(simulation.time_s(), 2);
+    for (std::size_t g = 0; g < at_goal.size(); ++g) {
+      if (simulation.world().goals[g].kind != GoalKind::exit) continue;
+      exit_flow << ',' << format_fixed(span > 0 ? static_cast<double>(at_goal[g] - exits_before[g]) / span : 0, 3);
+    }
+    exit_flow << '\n';
+    exits_before = at_goal;
+    series_start_s = simulation.time_s();
+  }
+};
+
+RunRecorder::RunRecorder(const Simulation& simulation, RunOutputOptions options)
+    : impl_(std::make_unique<Impl>(simulation, std::move(options))) {
+  Impl& r = *impl_;
+  std::error_code ec;
+  std::filesystem::create_directories(r.options.dir, ec);
+  if (ec || !std::filesystem::is_directory(r.options.dir))
+    throw InputError(r.options.dir, "cannot create the run directory" + (ec ? ": " + ec.message() : std::string()));
+  const SceneSpec& scene = simulation.scene();
+  TrajectoryHeader header;
+  header.scene = scene.name;
+  header.seed = scene.simulation.seed;
+  header.dt = scene.simulation.dt;
+  header.every = static_cast<std::uint32_t>(std::max<std::size_t>(1, r.options.every));
+  const WalkableArea area = walkable_area(simulation.world(), simulation.agents());
+  for (const Polygon2& p : area.outer) header.bounds.add(p.bounds());
+  if (r.options.trajectories) r.binary = std::make_unique<TrajectoryWriter>(r.options.dir / "trajectories.bin", header);
+  if (r.options.csv) r.csv = std::make_unique<TrajectoryCsvWriter>(r.options.dir / "trajectories.csv");
+  if (r.options.sqlite)
+    r.sqlite = std::make_unique<TrajectorySqliteWriter>(r.options.dir / "trajectories.sqlite", header, area);
+  if (r.options.time_series) {
+    r.over_time = r.open_text("agents_over_time.csv");
+    r.over_time << "time_s,spawned,exited,stuck,remaining\n";
+    r.exit_flow = r.open_text("exit_flow.csv");
+    r.exit_flow << "time_s";
+    for (const GoalSite& g : simulation.world().goals)
+      if (g.kind == GoalKind::exit) r.exit_flow << ',' << g.name;
+    r.exit_flow << '\n';
+    r.exits_before = simulation.finished_at_goal();
+    r.write_series_row();
+  }
+  r.write_frame();
+}
+
+RunRecorder::~RunRecorder() = default;
+
+void RunRecorder::record(const StepReport& report) {
+  Impl& r = *impl_;
+  ++r.steps;
+  r.paths += report.paths_planned;
+  r.totals.spawning_s += report.times.spawning_s;
+  r.totals.planning_s += report.times.planning_s;
+  r.totals.neighbours_s += report.times.neighbours_s;
+  r.totals.avoidance_s += report.times.avoidance_s;
+  r.totals.integration_s += report.times.integration_s;
+  r.totals.metrics_s += report.times.metrics_s;
+  r.avoidance.infeasible += report.avoidance.infeasible;
+  r.avoidance.slowed += report.avoidance.slowed;
+  r.avoidance.stopped += report.avoidance.stopped;
+  if (report.step % std::max<std::size_t>(1, r.options.every) == 0) r.write_frame();
+  if (r.options.time_series && report.time_s + 1e-9 >= r.next_series_s) {
+    r.write_series_row();
+    while (r.next_series_s <= report.time_s + 1e-9) r.next_series_s += kSeriesInterval;
+  }
+}
+
+std::string RunRecorder::finish(double wall_time_s) {
+  Impl& r = *impl_;
+  const Simulation& sim = r.simulation;
+  const SceneSpec& scene = sim.scene();
+  if (r.options.time_series && sim.time_s() > r.series_start_s + 1e-9) r.write_series_row();
+  TrajectoryFooter footer;
+  footer.agents = sim.agent_table();
+  for (const GoalSite& g : sim.world().goals) footer.exit_names.push_back(g.name);
+  if (r.binary) r.binary->finish(footer);
+  if (r.csv) r.csv->finish();
+  if (r.sqlite) r.sqlite->finish();
+  if (r.options.time_series) {
+    r.over_time.close();
+    r.exit_flow.close();
+    if (!r.over_time || !r.exit_flow) throw InputError(r.options.dir, "could not write the time series");
+  }
+
+  const RunCounts& c = sim.counts();
+  const RunMetrics& m = sim.metrics();
+  nlohmann::ordered_json j;
+  j["scene"] = scene.name;
+  j["scene_file"] = scene.file.string();
+  j["seed"] = scene.simulation.seed;
+  j["local_model"] = std::string(crowd::to_string(scene.simulation.local_model));
+  j["threads"] = tbb::this_task_arena::max_concurrency();
+  j["agents_to_spawn"] = c.to_spawn;
+  j["agents_spawned"] = c.spawned;
+  j["agents_exited"] = c.exited;
+  j["agents_stuck"] = c.stuck;
+  j["agents_remaining"] = c.remaining;
+  j["steps"] = sim.steps();
+  j["dt_s"] = scene.simulation.dt;
+  j["sim_time_s"] = sim.time_s();
+  j["wall_time_s"] = wall_time_s;
+  j["steps_per_s"] = wall_time_s > 0 ? static_cast<double>(sim.steps()) / wall_time_s : 0.0;
+  if (sim.evacuation_time_s() >= 0)
+    j["evacuation_time_s"] = sim.evacuation_time_s();
+  else
+    j["evacuation_time_s"] = nullptr;
+  j["collisions"] = m.collisions;
+  j["wall_penetrations"] = m.wall_penetrations;
+  j["max_penetration_m"] = m.max_penetration_m;
+  if (m.min_clearance_m < 1e299)
+    j["min_clearance_m"] = m.min_clearance_m;
+  else
+    j["min_clearance_m"] = nullptr;
+  j["mean_speed_mps"] = m.mean_speed_mps();
+  nlohmann::ordered_json exits = nlohmann::ordered_json::object();
+  nlohmann::ordered_json waypoints = nlohmann::ordered_json::object();
+  for (std::size_t g = 0; g < sim.world().goals.size(); ++g) {
+    const GoalSite& site = sim.world().goals[g];
+    (site.kind == GoalKind::exit ? exits : waypoints)[site.name] = sim.finished_at_goal()[g];
+  }
+  j["exits"] = exits;
+  if (!waypoints.empty()) j["finished_at_waypoints"] = waypoints;
+  j["finished_at_destinations"] = sim.finished_at_points();
+  nlohmann::ordered_json stuck = nlohmann::ordered_json::array();
+  for (const auto& [id, p] : sim.stuck_agents()) stuck.push_back({{"id", id}, {"x", p.x()}, {"y", p.y()}});
+  j["stuck_agents"] = stuck;
+  const double steps = std::max<double>(1, static_cast<double>(r.steps));
+  j["ms_per_step"] = {{"spawning", 1e3 * r.totals.spawning_s / steps},
+                      {"planning", 1e3 * r.totals.planning_s / steps},
+                      {"neighbours", 1e3 * r.totals.neighbours_s / steps},
+                      {"local_model", 1e3 * r.totals.avoidance_s / steps},
+                      {"integration", 1e3 * r.totals.integration_s / steps},
+                      {"metrics", 1e3 * r.totals.metrics_s / steps}};
+  j["paths_planned"] = r.paths;
+  j["infeasible_agent_steps"] = r.avoidance.infeasible;
+  j["clearance_slowed_agent_steps"] = r.avoidance.slowed;
+  j["navmesh"] = sim.world().navmesh_file.string();
+  const std::string text = j.dump(2) + "\n";
+  std::ofstream out(r.options.dir / "summary.json");
+  out << text;
+  out.close();
+  if (!out) throw InputError(r.options.dir / "summary.json", "could not write the summary");
+  return text;
+}
+
+}  // namespace throng::scenario
