@@ -33,6 +33,22 @@ struct ProblemScratch {
   std::vector<Segment2> wall_segments;
 };
 
+// The walls agent i considers: its candidates (params.wall_candidates) or
+// the index's walls, within wall_distance of it, in index order.
+inline void near_walls(const AgentState& agents, const WallIndex& walls, const AvoidanceParams& params, std::size_t i,
+                       std::vector<std::uint32_t>& out) {
+  out.clear();
+  const Vec2 p{agents.px[i], agents.py[i]};
+  const double reach = params.wall_distance + agents.radius[i];
+  if (!params.wall_candidates) {
+    walls.near(p, reach, out);
+    return;
+  }
+  if (i >= params.wall_candidates->agent_count()) return;
+  for (const std::uint32_t w : params.wall_candidates->of(i))
+    if (w < walls.walls().size() && walls.walls()[w].distance(p) <= reach) out.push_back(w);
+}
+
 // Agent i's problem; its spans point into `scratch`.
 inline LocalProblem gather_problem(const AgentState& agents, const std::vector<char>& finite,
                                    const NeighbourLists& lists, const WallIndex* walls, const AvoidanceParams& params,
@@ -46,8 +62,7 @@ inline LocalProblem gather_problem(const AgentState& agents, const std::vector<c
   scratch.wall_segments.clear();
   const Vec2 p{agents.px[i], agents.py[i]};
   if (walls && !walls->empty()) {
-    scratch.wall_ids.clear();
-    walls->near(p, params.wall_distance + agents.radius[i], scratch.wall_ids);
+    near_walls(agents, *walls, params, i, scratch.wall_ids);
     for (std::uint32_t w : scratch.wall_ids) scratch.wall_segments.push_back(walls->walls()[w]);
   }
   LocalProblem problem;

@@ -59,9 +59,7 @@ int piece_count(const Crowd& crowd, std::size_t i, std::vector<std::uint32_t>& w
     for (std::uint32_t j : crowd.lists.of(i))
       if (j < crowd.agents.size() && crowd.finite[j]) ++count;
   if (crowd.walls && !crowd.walls->empty()) {
-    wall_ids.clear();
-    crowd.walls->near({crowd.agents.px[i], crowd.agents.py[i]}, crowd.params.wall_distance + crowd.agents.radius[i],
-                      wall_ids);
+    detail::near_walls(crowd.agents, *crowd.walls, crowd.params, i, wall_ids);
     for (std::uint32_t w : wall_ids) {
       const Segment2& s = crowd.walls->walls()[w];
       if (s.a.allFinite() && s.b.allFinite()) ++count;

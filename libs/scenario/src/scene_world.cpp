@@ -121,6 +121,35 @@ bool place_target(const planning::CellLocator& locator, double z, GoalSite& site
   return std::isfinite(best);
 }
 
+// Every wall edge once (each belongs to the one cell it bounds), and per cell
+// the walls of the cell and of its portal neighbours.
+void collect_walls(const navmesh::CellMesh& mesh, SceneWorld& world) {
+  std::vector<std::vector<std::uint32_t>> own(mesh.cells.size());
+  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
+    const navmesh::ConvexCell& cell = mesh.cells[c];
+    for (std::size_t e = 0; e < cell.vertices.size(); ++e) {
+      if (cell.edge_portal[e] != navmesh::CellMesh::no_portal) continue;
+      own[c].push_back(static_cast<std::uint32_t>(world.walls.size()));
+      world.walls.push_back(
+          {mesh.vertices[cell.vertices[e]], mesh.vertices[cell.vertices[(e + 1) % cell.vertices.size()]]});
+    }
+  }
+  world.cell_walls_begin.assign(1, 0);
+  std::vector<std::uint32_t> list;
+  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
+    list = own[c];
+    for (const std::int32_t portal : mesh.cells[c].edge_portal) {
+      if (portal == navmesh::CellMesh::no_portal) continue;
+      for (const std::uint32_t other : mesh.portals[static_cast<std::size_t>(portal)].cells)
+        if (other != c) list.insert(list.end(), own[other].begin(), own[other].end());
+    }
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    world.cell_walls.insert(world.cell_walls.end(), list.begin(), list.end());
+    world.cell_walls_begin.push_back(static_cast<std::uint32_t>(world.cell_walls.size()));
+  }
+}
+
 std::string kind_key(const GoalRegion& region) {
   if (std::holds_alternative<BoxRegion>(region)) return "goal.box";
   if (std::holds_alternative<Polygon2>(region)) return "goal.polygon";
@@ -230,7 +259,7 @@ std::unique_ptr<SceneWorld> prepare_world(const SceneSpec& scene, const WorldOpt
                                      " levels: the runtime simulates scenes with one level");
   world->floor_z = nav.cells.level_heights[0];
   world->locator = std::make_unique<planning::CellLocator>(nav);
-  world->walls = navmesh::wall_segments(nav.cells);
+  collect_walls(nav.cells, *world);
   for (const Vec2& v : nav.cells.vertices) world->bounds.add(v);
   for (const GoalSpec& g : scene.goals) {
     GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell};

@@ -43,9 +43,9 @@ constexpr double kCornerClearance = 0.01;   // [m] beyond the steering radius
 constexpr double kSteeringSlack = 0.01;     // [m] beyond radius and ClearPath's margin
 constexpr std::size_t kCornerWindow = 6;
 constexpr double kBlockedSpeedShare = 0.25;
-constexpr double kBlockedFor = 2.0;   // [s]
+constexpr double kBlockedFor = 1.0;   // [s]
 constexpr double kDetourFor = 1.0;    // [s]
-constexpr double kDetourAngle = 100.0 * std::numbers::pi / 180.0;
+constexpr double kDetourAngle = std::numbers::pi;  // any heading: stepping back is what frees a clogged door
 
 template <class Body>
 void for_each_slot(std::size_t n, const Body& body) {
@@ -95,6 +95,7 @@ struct Simulation::State {
   crowd::WallIndex walls;
   crowd::KineticDelaunay delaunay;
   crowd::NeighbourLists neighbours;
+  crowd::NeighbourLists wall_candidates;  // per slot: walls of its cell and the cells around
   crowd::AvoidanceParams avoidance;
   crowd::NeighbourQuery query;
   std::vector<Vec2> new_velocity;
@@ -317,7 +318,22 @@ struct Simulation::State {
     return len > 1e-9 ? Vec2(d / len) : Vec2(Vec2::Zero());
   }
 
+  // Each agent avoids the walls of its cell and the cells next to it.
+  void collect_wall_candidates() {
+    if (world.open()) return;
+    wall_candidates.clear(agents.size());
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const std::uint32_t c = walkers[i].cell;
+      if (c != planning::no_cell)
+        wall_candidates.slots.insert(wall_candidates.slots.end(), world.cell_walls.begin() + world.cell_walls_begin[c],
+                                     world.cell_walls.begin() + world.cell_walls_begin[c + 1]);
+      wall_candidates.offsets[i + 1] = static_cast<std::uint32_t>(wall_candidates.slots.size());
+    }
+    avoidance.wall_candidates = &wall_candidates;
+  }
+
   void find_neighbours() {
+    collect_wall_candidates();
     if (scene.simulation.neighbour_graph == crowd::NeighbourGraph::kdtree) {
       crowd::nearest_neighbours(agents, query, neighbours);
     } else {

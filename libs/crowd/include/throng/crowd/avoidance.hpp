@@ -63,6 +63,13 @@ struct AvoidanceParams {
   // (P-ClearPath) when the CPU has it; the same velocities, bit for bit.
   // False forces the scalar path (for comparisons).
   bool simd = true;
+  // Per agent (slot), the walls worth looking at, as indices into the
+  // WallIndex passed alongside (e.g. the walls of the agent's navmesh cell
+  // and of the cells next to it); of those, the ones within wall_distance
+  // are used. Null: every wall of the index within wall_distance. Lists
+  // matter where walls are dense (seat rows): walls behind other walls cost
+  // solver time and change nothing.
+  const NeighbourLists* wall_candidates = nullptr;
 };
 
 struct LocalResult {

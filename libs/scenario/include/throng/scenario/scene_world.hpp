@@ -32,6 +32,10 @@ struct SceneWorld {
   std::unique_ptr<navmesh::NavMesh> navmesh;  // null for open scenes
   std::unique_ptr<planning::CellLocator> locator;
   std::vector<Segment2> walls;                // navmesh walls, or the open scene's [[wall]]s
+  // Per navmesh cell, the walls (indices into `walls`) of the cell and of
+  // the cells sharing a portal with it: what an agent in the cell avoids.
+  std::vector<std::uint32_t> cell_walls_begin;  // cells + 1 offsets
+  std::vector<std::uint32_t> cell_walls;
   std::vector<GoalSite> goals;                // in scene order
   Aabb2 bounds;                               // [m] walkable area (open: agents' starts and walls, grown later)
   double floor_z = 0;                         // [m] of the one level
