@@ -39,8 +39,8 @@ throng_add_test(render_tests unit
   LIBS throng::render)
 
 throng_add_test(e2e_tests e2e
-  SOURCES e2e/cli_test.cpp e2e/assets_test.cpp e2e/bake_test.cpp e2e/path_test.cpp e2e/run_program.cpp mesh/model_files.cpp
-  LIBS throng::render nlohmann_json::nlohmann_json)
+  SOURCES e2e/cli_test.cpp e2e/assets_test.cpp e2e/bake_test.cpp e2e/path_test.cpp e2e/run_test.cpp e2e/run_program.cpp mesh/model_files.cpp
+  LIBS throng::render throng::scenario nlohmann_json::nlohmann_json SQLite::SQLite3)
 add_dependencies(e2e_tests throng throng-assetgen throng-assets)
 target_compile_definitions(e2e_tests PRIVATE
   THRONG_EXE="$<TARGET_FILE:throng>" THRONG_ASSETGEN_EXE="$<TARGET_FILE:throng-assetgen>")

@@ -75,9 +75,15 @@ struct BenchOptions {
   bool no_collisions = false;
   std::optional<std::filesystem::path> png_dir;  // avoid: draw each run's trajectories here
   bool scalar = false;                    // ClearPath without the SIMD kernel
+  // suites "scenes", "open", "city", "evac": whole scenes for a fixed number of steps
+  std::vector<std::filesystem::path> scenes;   // instead of the suite's scenes
+  std::optional<std::filesystem::path> cache_dir;
+  std::vector<std::filesystem::path> compare;  // two JSON reports of scene suites: print ratios
 };
 int run_bench(const BenchOptions& options);
-int run_bench_path(const BenchOptions& options);  // suite "path": lengths and times against Detour
+int run_bench_path(const BenchOptions& options);
+int run_bench_scenes(const BenchOptions& options);  // suites of scene files: steps/s and the phases
+int run_bench_compare(const BenchOptions& options);  // --compare A.json B.json  // suite "path": lengths and times against Detour
 int run_bench_avoid(const BenchOptions& options);  // suite "avoid": local models on the open scenarios
 
 struct PathOptions {

@@ -42,6 +42,16 @@ CLI::App* add_pending(CLI::App& app, const std::string& name, const std::string&
   return cmd;
 }
 
+// A whole number of at least 1 (CLI11's PositiveNumber prints its range as
+// 300 digits).
+const CLI::Validator at_least_one(
+    [](std::string& text) {
+      const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+      return digits && text.find_first_not_of('0') != std::string::npos ? std::string()
+                                                                        : "must be a whole number of at least 1";
+    },
+    "INT>=1");
+
 int run(int argc, char** argv) {
   CLI::App app{"Throng: crowd simulation from 3D models.\n"
                "Bakes a model into a navigation mesh, moves crowds through it collision-free, and\n"
@@ -110,11 +120,11 @@ int run(int argc, char** argv) {
   run_cmd->add_option("--seed", run_options.seed, "Random seed; overrides the scene");
   run_cmd->add_option("--model", run_options.local_model, "Local model: clearpath1, clearpath2, orca or reactive");
   run_cmd->add_option("--max-steps", run_options.max_steps, "Stop after this many steps at the latest")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one);
   run_cmd->add_option("--agents", run_options.agents, "Total agents: scales every spawner's count")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one);
   run_cmd->add_option("--every", run_options.every, "Record a trajectory frame every N steps (default: the scene's)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least_one);
   run_cmd->add_flag("--csv", run_options.csv, "Also write trajectories.csv (frame,time,id,x,y,z,vx,vy)");
   run_cmd->add_flag("--sqlite", run_options.sqlite, "Also write trajectories.sqlite (JuPedSim's layout, for PedPy)");
   run_cmd->add_flag("--no-trajectories", run_options.no_trajectories, "Do not write trajectories.bin");
@@ -126,7 +136,7 @@ int run(int argc, char** argv) {
   app::BenchOptions bench;
   bench.recast_exe = THRONG_RECAST_BAKE_EXE;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Time the bake (and, later, whole scenarios) against baselines");
-  bench_cmd->add_option("suite", bench.suite, "What to time: bake (every bake stage beside Recast), path (paths beside Detour) or avoid (local models on the open scenarios)")
+  bench_cmd->add_option("suite", bench.suite, "What to time: bake (every bake stage beside Recast), path (paths beside Detour), avoid (local models on the open scenarios), scenes (Evac-1K, Stad-25K, City-10K, City-100K), open (the paper's open scenes), city (City-10K/100K/250K) or evac (Evac-500, Evac-1K)")
       ->default_val("bake");
   bench_cmd->add_option("--model", bench.models, "Models to bake (repeatable; default: scene models and external meshes)");
   bench_cmd->add_option("--repeat", bench.repeat, "Runs per model; medians are reported")->check(CLI::Range(1, 100));
@@ -144,6 +154,10 @@ int run(int argc, char** argv) {
   bench_cmd->add_flag("--no-collisions", bench.no_collisions, "avoid: do not count collisions");
   bench_cmd->add_option("--png", bench.png_dir, "avoid: draw every run's trajectories as a PNG into this directory");
   bench_cmd->add_flag("--scalar", bench.scalar, "avoid: solve ClearPath agent by agent, without the SIMD kernel");
+  bench_cmd->add_option("--scene", bench.scenes, "scenes: scene files to time instead of the suite's (repeatable)");
+  bench_cmd->add_option("--cache", bench.cache_dir, "scenes: where baked navmeshes are cached");
+  bench_cmd->add_option("--compare", bench.compare, "Print the ratios of two JSON reports of scene suites: B / A")
+      ->expected(2);
 
   try {
     app.parse(argc, argv);

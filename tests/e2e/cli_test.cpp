@@ -47,11 +47,8 @@ TEST(Cli, UsageErrorsExitTwo) {
 }
 
 TEST(Cli, PendingSubcommandsSaySoClearly) {
-  for (const char* sub : {"run", "render"}) {
-    const RunResult r = throng({sub, "whatever", "--some-flag", "3"});
-    expect_one_error(r, 3, "not available yet");
-  }
-  expect_one_error(throng({"bench", "scenarios"}), 3, "not available yet");
+  expect_one_error(throng({"render", "whatever", "--some-flag", "3"}), 3, "not available yet");
+  expect_one_error(throng({"bench", "scenarios"}), 2, "unknown suite");
 }
 
 TEST(Cli, BadModelsAreOneErrorLineNamingTheFile) {

@@ -5,7 +5,7 @@
 #include "throng/navmesh/cells.hpp"
 
 #include <nlohmann/json.hpp>
-#include <tbb/task_arena.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdio>
@@ -211,7 +211,7 @@ std::string RunRecorder::finish(double wall_time_s) {
   j["scene_file"] = scene.file.string();
   j["seed"] = scene.simulation.seed;
   j["local_model"] = std::string(crowd::to_string(scene.simulation.local_model));
-  j["threads"] = tbb::this_task_arena::max_concurrency();
+  j["threads"] = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
   j["agents_to_spawn"] = c.to_spawn;
   j["agents_spawned"] = c.spawned;
   j["agents_exited"] = c.exited;
