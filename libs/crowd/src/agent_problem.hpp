@@ -44,8 +44,7 @@ inline void near_walls(const AgentState& agents, const WallIndex& walls, const A
     walls.near(p, reach, out);
     return;
   }
-  if (i >= params.wall_candidates->agent_count()) return;
-  for (const std::uint32_t w : params.wall_candidates->of(i))
+  for (const std::uint32_t w : params.wall_candidates->of_agent(i))
     if (w < walls.walls().size() && walls.walls()[w].distance(p) <= reach) out.push_back(w);
 }
 

@@ -81,7 +81,7 @@ void nearest_neighbours(const AgentState& agents, const NeighbourQuery& query, N
 }
 
 void filter_neighbours(const AgentState& agents, const WallIndex& walls, const NeighbourQuery& query,
-                       NeighbourLists& lists) {
+                       NeighbourLists& lists, const WallCandidates* candidates) {
   const std::size_t n = lists.agent_count();
   std::vector<std::vector<std::uint32_t>> kept(n);
   const double max_d2 = query.max_distance * query.max_distance;
@@ -92,7 +92,10 @@ void filter_neighbours(const AgentState& agents, const WallIndex& walls, const N
         if (kept[i].size() >= query.max_neighbours) break;
         const Vec2 q{agents.px[j], agents.py[j]};
         if ((q - p).squaredNorm() > max_d2) continue;
-        if (!walls.blocks(p, q)) kept[i].push_back(j);
+        const bool blocked = candidates ? walls.blocks_among(p, q, candidates->of_agent(i)) ||
+                                              walls.blocks_among(p, q, candidates->of_agent(j))
+                                        : walls.blocks(p, q);
+        if (!blocked) kept[i].push_back(j);
       }
     }
   });

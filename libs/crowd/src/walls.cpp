@@ -71,4 +71,20 @@ bool WallIndex::blocks(const Vec2& a, const Vec2& b) const {
                      [&](std::uint32_t w) { return segments_intersect(s, walls_[w]); });
 }
 
+bool WallIndex::blocks_among(const Vec2& a, const Vec2& b, std::span<const std::uint32_t> ids) const {
+  const Segment2 s{a, b};
+  const double x0 = std::min(a.x(), b.x()), x1 = std::max(a.x(), b.x());
+  const double y0 = std::min(a.y(), b.y()), y1 = std::max(a.y(), b.y());
+  for (const std::uint32_t id : ids) {
+    if (id >= walls_.size()) continue;
+    const Segment2& w = walls_[id];
+    // Boxes first: most walls of a cell are nowhere near a short sight line.
+    if (std::max(w.a.x(), w.b.x()) < x0 || std::min(w.a.x(), w.b.x()) > x1 || std::max(w.a.y(), w.b.y()) < y0 ||
+        std::min(w.a.y(), w.b.y()) > y1)
+      continue;
+    if (segments_intersect(s, w)) return true;
+  }
+  return false;
+}
+
 }  // namespace throng::crowd

@@ -95,7 +95,8 @@ struct Simulation::State {
   crowd::WallIndex walls;
   crowd::KineticDelaunay delaunay;
   crowd::NeighbourLists neighbours;
-  crowd::NeighbourLists wall_candidates;  // per slot: walls of its cell and the cells around
+  std::vector<std::uint32_t> agent_cell;  // per slot, for wall_candidates
+  crowd::WallCandidates wall_candidates;
   crowd::AvoidanceParams avoidance;
   crowd::NeighbourQuery query;
   std::vector<Vec2> new_velocity;
@@ -318,17 +319,15 @@ struct Simulation::State {
     return len > 1e-9 ? Vec2(d / len) : Vec2(Vec2::Zero());
   }
 
-  // Each agent avoids the walls of its cell and the cells next to it.
+  // Each agent avoids, and looks past, the walls of its cell and the cells
+  // next to it.
   void collect_wall_candidates() {
     if (world.open()) return;
-    wall_candidates.clear(agents.size());
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      const std::uint32_t c = walkers[i].cell;
-      if (c != planning::no_cell)
-        wall_candidates.slots.insert(wall_candidates.slots.end(), world.cell_walls.begin() + world.cell_walls_begin[c],
-                                     world.cell_walls.begin() + world.cell_walls_begin[c + 1]);
-      wall_candidates.offsets[i + 1] = static_cast<std::uint32_t>(wall_candidates.slots.size());
-    }
+    agent_cell.resize(agents.size());
+    for_each_slot(agents.size(), [&](std::size_t i) {
+      agent_cell[i] = walkers[i].cell == planning::no_cell ? crowd::WallCandidates::no_group : walkers[i].cell;
+    });
+    wall_candidates = {agent_cell, world.cell_walls_begin, world.cell_walls};
     avoidance.wall_candidates = &wall_candidates;
   }
 
@@ -341,7 +340,8 @@ struct Simulation::State {
       delaunay.neighbours(scene.simulation.neighbour_graph == crowd::NeighbourGraph::delaunay ? 1 : 2, query,
                           neighbours);
     }
-    if (!walls.empty()) crowd::filter_neighbours(agents, walls, query, neighbours);
+    if (!walls.empty())
+      crowd::filter_neighbours(agents, walls, query, neighbours, world.open() ? nullptr : &wall_candidates);
   }
 
   // Integrates, relocates, follows corridors; returns the slots whose agent

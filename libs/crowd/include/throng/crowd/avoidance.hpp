@@ -6,6 +6,7 @@
 
 #include "throng/core/geometry.hpp"
 #include "throng/crowd/neighbours.hpp"
+#include "throng/crowd/walls.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -69,7 +70,7 @@ struct AvoidanceParams {
   // are used. Null: every wall of the index within wall_distance. Lists
   // matter where walls are dense (seat rows): walls behind other walls cost
   // solver time and change nothing.
-  const NeighbourLists* wall_candidates = nullptr;
+  const WallCandidates* wall_candidates = nullptr;
 };
 
 struct LocalResult {

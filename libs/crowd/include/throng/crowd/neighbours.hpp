@@ -13,6 +13,7 @@ namespace throng::crowd {
 
 class AgentState;
 class WallIndex;
+struct WallCandidates;
 
 // Neighbours of agent slot i are slots[offsets[i] .. offsets[i+1]), nearest
 // first (ties broken by slot), never containing i itself.
@@ -49,8 +50,10 @@ struct NeighbourQuery {
 void nearest_neighbours(const AgentState& agents, const NeighbourQuery& query, NeighbourLists& out);
 
 // Keeps only the neighbours whose centre-to-centre segment crosses no wall,
-// then the nearest max_neighbours within max_distance of those.
+// then the nearest max_neighbours within max_distance of those. With
+// candidates, only the candidate walls of the two agents are tested (the
+// same walls from both ends, so visibility stays mutual).
 void filter_neighbours(const AgentState& agents, const WallIndex& walls, const NeighbourQuery& query,
-                       NeighbourLists& lists);
+                       NeighbourLists& lists, const WallCandidates* candidates = nullptr);
 
 }  // namespace throng::crowd

@@ -12,6 +12,21 @@ namespace throng::crowd {
 
 class AgentState;
 
+// The walls worth looking at per agent, shared by groups of agents (the
+// runtime groups them by navmesh cell: the walls of the cell and of the
+// cells next to it). Indices into a WallIndex's walls().
+struct WallCandidates {
+  static constexpr std::uint32_t no_group = 0xffffffffu;
+  std::span<const std::uint32_t> group_of_agent;  // per slot
+  std::span<const std::uint32_t> group_begin;     // groups + 1 offsets into walls
+  std::span<const std::uint32_t> walls;
+  std::span<const std::uint32_t> of_agent(std::size_t slot) const {
+    if (slot >= group_of_agent.size() || group_of_agent[slot] == no_group) return {};
+    const std::uint32_t g = group_of_agent[slot];
+    return walls.subspan(group_begin[g], group_begin[g + 1] - group_begin[g]);
+  }
+};
+
 class WallIndex {
  public:
   WallIndex() = default;
@@ -24,6 +39,8 @@ class WallIndex {
   void near(const Vec2& p, double distance, std::vector<std::uint32_t>& out) const;
   // True when the open segment a-b crosses or touches a wall.
   bool blocks(const Vec2& a, const Vec2& b) const;
+  // The same, among the listed walls only.
+  bool blocks_among(const Vec2& a, const Vec2& b, std::span<const std::uint32_t> ids) const;
 
  private:
   std::vector<Segment2> walls_;
