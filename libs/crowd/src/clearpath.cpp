@@ -91,10 +91,30 @@ bool AgentSolver::start(const LocalProblem& problem, const AvoidanceParams& para
 
 // Walls first, then the neighbours nearest first (the line indices, and so
 // the tie-breaks, follow this order); dropped neighbours are the farthest.
+// A piece that misses every reachable velocity cannot hold the answer,
+// which is always reachable: it is left out (in crowds behind walls most
+// are, and the search costs the square of the pieces).
 void AgentSolver::build_pieces() {
   pieces_.clear();
-  for (const Segment2& w : walls_) pieces_.push_back(wall_piece(self_, w, options_));
-  for (std::size_t i = 0; i < active_; ++i) pieces_.push_back(agent_piece(self_, neighbours_[i], options_));
+  const auto keep = [&](const Piece& piece) {
+    if (!misses_reachable(piece)) pieces_.push_back(piece);
+  };
+  for (const Segment2& w : walls_) keep(wall_piece(self_, w, options_));
+  for (std::size_t i = 0; i < active_; ++i) keep(agent_piece(self_, neighbours_[i], options_));
+}
+
+// Some half-plane of the piece leaves out a disc holding every reachable
+// velocity: the speed disc, or (when the acceleration limits) the disc of
+// velocities within one step's change of the current one.
+bool AgentSolver::misses_reachable(const Piece& piece) const {
+  const auto outside = [&](const Vec2& centre, double radius) {
+    for (int k = 0; k < piece.count; ++k) {
+      const HalfPlane& h = piece.planes[k];
+      if ((centre - h.point).dot(h.normal) + radius * h.normal.norm() < -2 * kMargin) return true;
+    }
+    return false;
+  };
+  return outside(Vec2::Zero(), limits_.max_speed) || (limits_.limit_change && outside(limits_.current, limits_.max_change));
 }
 
 void AgentSolver::answer(const std::optional<Vec2>& velocity) {

@@ -99,6 +99,7 @@ class AgentSolver {
  private:
   enum class Stage { search, sidestep_45, sidestep_90, done };
   void build_pieces();
+  bool misses_reachable(const Piece& piece) const;
   void answer_search(const std::optional<Vec2>& velocity);
   void answer_sidestep(const std::optional<Vec2>& velocity);
   void relax();
