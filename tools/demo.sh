@@ -11,12 +11,13 @@ cmake --build --preset release
 throng=build/release/apps/throng/throng
 mkdir -p "$out"
 
-# The evacuation run and the rendered frames join this job as they land;
-# today it draws the building, bakes it, draws its convex cells and plans a
-# path from the lobby to the far end of the south corridor.
+# Draws the building, bakes it, draws its convex cells, plans a path from the
+# lobby to the far end of the south corridor, then runs the default scene:
+# 1,000 people leaving the building (rendered frames join with throng render).
 "$throng" inspect assets/building.glb --png "$out/building.png"
 "$throng" bake assets/building.glb -o "$out/building.navmesh"
 "$throng" inspect "$out/building.navmesh" --json >"$out/building.navmesh.json"
 "$throng" -q inspect "$out/building.navmesh" --stage cells --png "$out/building-cells.png"
 "$throng" path "$out/building.navmesh" --from 3,20 --to 55,6.5 --png "$out/building-path.png" >"$out/building-path.txt"
-echo "demo: wrote $out/building.png, building.navmesh(.json), building-cells.png, building-path.png/.txt" >&2
+"$throng" run scenes/evacuation.toml -o "$out/evacuation" --cache "$out/cache"
+echo "demo: wrote $out/building.png, building.navmesh(.json), building-cells.png, building-path.png/.txt, evacuation/" >&2
