@@ -42,6 +42,15 @@ constexpr double kCornerReach = 0.5;        // [m]
 constexpr double kCornerClearance = 0.01;   // [m] beyond the steering radius
 constexpr double kSteeringSlack = 0.01;     // [m] beyond radius and ClearPath's margin
 constexpr std::size_t kCornerWindow = 6;
+// Exits marked reconsider_when_congested: every kReconsiderEvery seconds an
+// agent that chose its exit as the nearest compares, over its candidates,
+// the walking time plus the time to get through the queue (agents heading
+// there within kQueueReach of the exit, over the exit's recent flow, at
+// least kMinExitFlow), and switches when another is kSwitchGain cheaper.
+constexpr double kReconsiderEvery = 5.0;  // [s]
+constexpr double kQueueReach = 10.0;      // [m]
+constexpr double kMinExitFlow = 1.0;      // [agents/s] before an exit has shown its flow
+constexpr double kSwitchGain = 0.8;
 constexpr double kBlockedSpeedShare = 0.25;
 constexpr double kBlockedFor = 1.0;   // [s]
 constexpr double kDetourFor = 1.0;    // [s]
@@ -74,6 +83,7 @@ struct Walker {
   double detour_until = -1;   // [s] until then it walks `detour_angle` off its heading
   double detour_angle = 0;
   bool arrived = false;  // standing at its final goal (on_exit = stand)
+  std::uint32_t spawner = 0;
   Rng perturbation{0};
 
   bool walking() const { return !arrived; }
@@ -108,6 +118,8 @@ struct Simulation::State {
   RunMetrics metrics;
   std::uint64_t steps = 0;
   double last_exit_s = -1;
+  double next_reconsider_s = kReconsiderEvery;
+  std::vector<std::size_t> exits_at_last_look;
 
   State(const SceneSpec& s, const SceneWorld& w, SimulationOptions o)
       : scene(s),
@@ -125,6 +137,13 @@ struct Simulation::State {
     pending = detail::place_agents(scene, world, fields);
     counts.to_spawn = pending.size();
     finished_at_goal.assign(world.goals.size(), 0);
+    exits_at_last_look.assign(world.goals.size(), 0);
+    // Fields of every exit someone may switch to, built before the parallel loop reads them.
+    for (std::size_t g = 0; g < scene.goals.size() && !world.open(); ++g)
+      if (scene.goals[g].reconsider_when_congested)
+        for (const PendingAgent& a : pending)
+          for (std::size_t e = 0; e < world.goals.size(); ++e)
+            if (world.goals[e].kind == GoalKind::exit) fields.get(static_cast<std::int32_t>(e), a.params.radius);
   }
 
   double time() const { return static_cast<double>(steps) * scene.simulation.dt; }
@@ -142,6 +161,7 @@ struct Simulation::State {
       w.targets = std::move(p.targets);
       w.cell = p.cell;
       w.min_angle_rad = p.min_angle_rad;
+      w.spawner = p.spawner;
       w.anchor = p.params.position;
       w.anchor_time = time();
       w.perturbation = Rng(scene.simulation.seed, kPerturbationStream + id.value);
@@ -169,6 +189,67 @@ struct Simulation::State {
       if (dx * dx + dy * dy < reach * reach) return false;
     }
     return true;
+  }
+
+  // Agents whose nearest exit is congested may take another (see kSwitchGain).
+  void reconsider_exits() {
+    if (world.open()) return;
+    const double now = time();
+    if (now + 1e-9 < next_reconsider_s) return;
+    const double span = now - (next_reconsider_s - kReconsiderEvery);
+    next_reconsider_s = now + kReconsiderEvery;
+    std::vector<std::size_t> queue(world.goals.size(), 0);
+    std::vector<double> flow(world.goals.size(), kMinExitFlow);
+    for (std::size_t g = 0; g < world.goals.size(); ++g) {
+      if (span > 0)
+        flow[g] = std::max(kMinExitFlow, static_cast<double>(finished_at_goal[g] - exits_at_last_look[g]) / span);
+      exits_at_last_look[g] = finished_at_goal[g];
+    }
+    bool any = false;
+    for (std::size_t i = 0; i < walkers.size(); ++i) {
+      const Walker& w = walkers[i];
+      if (!w.walking() || w.target().goal < 0) continue;
+      const auto g = static_cast<std::size_t>(w.target().goal);
+      any = any || world_goal_reconsidered(g);
+      if ((Vec2(agents.px[i], agents.py[i]) - world.goals[g].target).norm() <= kQueueReach) ++queue[g];
+    }
+    if (!any) return;
+    tbb::parallel_for(std::size_t{0}, walkers.size(), [&](std::size_t i) {
+      Walker& w = walkers[i];
+      const SpawnerSpec& spawner = scene.spawners[w.spawner];
+      if (!w.walking() || !w.final_target() || w.target().goal < 0 || w.cell == planning::no_cell ||
+          spawner.goal.exit != ExitChoice::nearest || !world_goal_reconsidered(static_cast<std::size_t>(w.target().goal)))
+        return;
+      const Vec2 p(agents.px[i], agents.py[i]);
+      const double speed = std::max(0.1, agents.preferred_speed[i]);
+      const auto cost = [&](std::size_t g) {
+        const double walk = fields.get(static_cast<std::int32_t>(g), agents.radius[i]).distance_from(p, w.cell);
+        return walk / speed + static_cast<double>(queue[g]) / flow[g];
+      };
+      const auto current = static_cast<std::size_t>(w.target().goal);
+      const double now_cost = cost(current);
+      std::size_t best = current;
+      double best_cost = now_cost;
+      for (std::size_t g = 0; g < world.goals.size(); ++g) {
+        if (g == current || world.goals[g].kind != GoalKind::exit || !candidate_exit(spawner, g)) continue;
+        const double c = cost(g);
+        if (c < best_cost) best_cost = c, best = g;
+      }
+      if (best == current || !(best_cost < kSwitchGain * now_cost)) return;
+      w.targets.back() = {world.goals[best].target, static_cast<std::int32_t>(best), world.goals[best].cell};
+      w.needs_path = true;
+      w.path_failed_at = -INFINITY;
+    });
+  }
+
+  bool world_goal_reconsidered(std::size_t goal) const {
+    return scene.goals[goal].reconsider_when_congested;
+  }
+
+  bool candidate_exit(const SpawnerSpec& spawner, std::size_t goal) const {
+    if (spawner.goal.exits.empty()) return true;
+    return std::find(spawner.goal.exits.begin(), spawner.goal.exits.end(), world.goals[goal].name) !=
+           spawner.goal.exits.end();
   }
 
   // Plans for agents that need a corridor: a shared field for scene goals,
@@ -479,6 +560,7 @@ StepReport Simulation::step() {
   }
   {
     ScopedTimer timer(report.times.planning_s);
+    s.reconsider_exits();
     report.paths_planned = s.plan_paths();
     s.set_preferred_velocities();
   }

@@ -34,7 +34,10 @@ const planning::GoalField& GoalFields::get(std::int32_t goal, double radius) {
 
 namespace {
 
-constexpr double kSpawnGap = 0.1;  // [m] between bodies, and to walls, at the start: more than ClearPath's margin
+// [m] at the start, more than ClearPath's comfort margin (0.05 m): nobody starts
+// inside it, where the local model lets them only stand or part.
+constexpr double kSpawnGap = 0.06;      // between bodies
+constexpr double kSpawnWallGap = 0.1;   // to walls
 constexpr std::uint64_t kSpawnerStream = 0x5350'0000'0000ull;
 constexpr std::uint64_t kDestinationStream = 0x4445'0000'0000ull;
 constexpr int kDestinationDraws = 500;
@@ -92,9 +95,9 @@ struct Placement {
   }
   bool clear_of_walls(const Vec2& p, double radius) {
     near.clear();
-    walls.near(p, radius + kSpawnGap, near);
+    walls.near(p, radius + kSpawnWallGap, near);
     for (const std::uint32_t w : near)
-      if (walls.walls()[w].distance(p) < radius + kSpawnGap) return false;
+      if (walls.walls()[w].distance(p) < radius + kSpawnWallGap) return false;
     return true;
   }
   [[noreturn]] void fail(const SpawnerSpec& s, const std::string& why) const {
