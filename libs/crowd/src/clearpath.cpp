@@ -18,6 +18,8 @@ using clearpath::VelocityLimits;
 // A blocked agent makes less than this fraction of its preferred speed
 // towards its goal (see AgentSolver::answer_search).
 constexpr double kBlocked = 0.25;
+// [m] keeps walls right at the reach (rounding must not drop a relevant one).
+constexpr double kWallSlack = 1e-6;
 
 bool finite(const SelfAgent& a) {
   return a.position.allFinite() && a.velocity.allFinite() && std::isfinite(a.radius) && std::isfinite(a.max_speed) &&
@@ -99,7 +101,13 @@ void AgentSolver::build_pieces() {
   const auto keep = [&](const Piece& piece) {
     if (!misses_reachable(piece)) pieces_.push_back(piece);
   };
-  for (const Segment2& w : walls_) keep(wall_piece(self_, w, options_));
+  // A wall farther than the agent can get within the wall horizon at the
+  // fastest reachable speed forbids nothing reachable: skip building it.
+  const double fastest = limits_.limit_change ? std::min(limits_.max_speed, limits_.current.norm() + limits_.max_change)
+                                              : limits_.max_speed;
+  const double reach = std::max(self_.radius, 0.0) + options_.margin + fastest * options_.wall_time_horizon + kWallSlack;
+  for (const Segment2& w : walls_)
+    if (w.distance(self_.position) <= reach) keep(wall_piece(self_, w, options_));
   for (std::size_t i = 0; i < active_; ++i) keep(agent_piece(self_, neighbours_[i], options_));
 }
 
@@ -110,7 +118,7 @@ bool AgentSolver::misses_reachable(const Piece& piece) const {
   const auto outside = [&](const Vec2& centre, double radius) {
     for (int k = 0; k < piece.count; ++k) {
       const HalfPlane& h = piece.planes[k];
-      if ((centre - h.point).dot(h.normal) + radius * h.normal.norm() < -2 * kMargin) return true;
+      if ((centre - h.point).dot(h.normal) + radius < -2 * kMargin) return true;  // normals are unit
     }
     return false;
   };
