@@ -83,6 +83,7 @@ bool AgentSolver::start(const LocalProblem& problem, const AvoidanceParams& para
   options_.dt = params.dt;
   options_.consistent_side = consistent_side;
   options_.margin = std::max(params.clearpath_margin, 0.0);
+  options_.wall_margin = std::max(params.clearpath_wall_margin, 0.0);
   limits_ = limits_of(self_, params.dt);
   active_ = neighbours_.size();
   build_pieces();
@@ -105,7 +106,8 @@ void AgentSolver::build_pieces() {
   // fastest reachable speed forbids nothing reachable: skip building it.
   const double fastest = limits_.limit_change ? std::min(limits_.max_speed, limits_.current.norm() + limits_.max_change)
                                               : limits_.max_speed;
-  const double reach = std::max(self_.radius, 0.0) + options_.margin + fastest * options_.wall_time_horizon + kWallSlack;
+  const double reach =
+      std::max(self_.radius, 0.0) + options_.wall_margin + fastest * options_.wall_time_horizon + kWallSlack;
   for (const Segment2& w : walls_)
     if (w.distance(self_.position) <= reach) keep(wall_piece(self_, w, options_));
   for (std::size_t i = 0; i < active_; ++i) keep(agent_piece(self_, neighbours_[i], options_));

@@ -58,6 +58,7 @@ struct PieceOptions {
   double dt = 0.1;                 // step, for resolving overlaps [s]
   bool consistent_side = true;     // ClearPath-1's type-II constraint
   double margin = 0;               // [m] added to every radius sum (see AvoidanceParams)
+  double wall_margin = 0;          // [m] added to the radius against walls
 };
 
 // The piece of one neighbouring agent (reciprocal: apex (v_A + v_B)/2).

@@ -101,7 +101,7 @@ Piece agent_piece(const SelfAgent& self, const Disc& other, const PieceOptions& 
 }
 
 Piece wall_piece(const SelfAgent& self, const Segment2& wall, const PieceOptions& options) {
-  const double r = std::max(self.radius, 0.0) + options.margin;
+  const double r = std::max(self.radius, 0.0) + options.wall_margin;
   const Vec2 a = wall.a - self.position;
   const Vec2 b = wall.b - self.position;
   const Vec2 ab = b - a;
@@ -119,7 +119,7 @@ Piece wall_piece(const SelfAgent& self, const Segment2& wall, const PieceOptions
       const Vec2 n = len2 > 0 ? Vec2(perp(ab) / std::sqrt(len2)) : Vec2::UnitX();
       towards = n.dot(self.velocity) >= 0 ? n : Vec2(-n);
     }
-    return overlap_piece(Vec2::Zero(), towards, std::max(0.0, r - options.margin - dist), 1.0, options.dt,
+    return overlap_piece(Vec2::Zero(), towards, std::max(0.0, r - options.wall_margin - dist), 1.0, options.dt,
                          self.max_speed);
   }
 

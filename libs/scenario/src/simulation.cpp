@@ -40,7 +40,7 @@ constexpr std::uint64_t kPerturbationStream = 0x5045'0000'0000ull;
 // the radius of a corner of its cell, an agent string-pulls this many portals.
 constexpr double kCornerReach = 0.5;        // [m]
 constexpr double kCornerClearance = 0.01;   // [m] beyond the steering radius
-constexpr double kSteeringSlack = 0.01;     // [m] beyond radius and ClearPath's margin
+constexpr double kSteeringSlack = 0.01;     // [m] beyond radius and ClearPath's wall margin
 constexpr std::size_t kCornerWindow = 6;
 // Exits marked reconsider_when_congested: every kReconsiderEvery seconds an
 // agent that chose its exit as the nearest compares, over its candidates,
@@ -306,8 +306,13 @@ struct Simulation::State {
       const Target& t = w.target();
       Vec2 direction = Vec2::Zero();
       // Steer with the clearance the local model keeps from walls, so that
-      // the heading never asks for what the model forbids.
-      const double steering_radius = agents.radius[i] + avoidance.clearpath_margin + kSteeringSlack;
+      // the heading never asks for what the model forbids, except through a
+      // passage too narrow for it (seat rows), which is walked at its middle.
+      double steering_radius = agents.radius[i] + avoidance.clearpath_wall_margin + kSteeringSlack;
+      if (w.has_path && w.at < w.corridor.portals.size()) {
+        const planning::CorridorPortal& next = w.corridor.portals[w.at];
+        steering_radius = std::min(steering_radius, std::max(agents.radius[i], (next.left - next.right).norm() / 2));
+      }
       if (w.has_path && w.at + 1 < w.cells.size()) {
         direction = corner_aware_direction(w, p, steering_radius);
       } else if (w.has_path) {
@@ -363,7 +368,8 @@ struct Simulation::State {
     const navmesh::CellMesh& mesh = world.navmesh->cells;
     const navmesh::ConvexCell& cell = mesh.cells[w.cell];
     const std::size_t n = cell.vertices.size();
-    std::vector<Vec2> corners;
+    thread_local std::vector<Vec2> corners;  // per-step scratch: no allocation per agent
+    corners.clear();
     bool near = false;
     for (std::size_t k = 0; k < n; ++k) {
       const bool wall_before = cell.edge_portal[(k + n - 1) % n] == navmesh::CellMesh::no_portal;
@@ -374,7 +380,7 @@ struct Simulation::State {
       near = near || (c - p).norm() < radius + kCornerReach;
     }
     if (!near) return planning::visual_direction(w.corridor, w.at, p, radius, w.min_angle_rad).direction;
-    planning::Corridor window;
+    thread_local planning::Corridor window;
     // Start from where the body would just clear every corner, so that a
     // corner the agent is pressed against still bends the path.
     Vec2 start = p;
@@ -382,6 +388,10 @@ struct Simulation::State {
       const double d = (start - c).norm();
       if (d > 1e-9 && d < radius + kCornerClearance) start = c + (start - c) * ((radius + kCornerClearance) / d);
     }
+    // Between corners closer together than the body (a narrow row's end)
+    // no such place exists: start from where the agent is.
+    for (const Vec2& c : corners)
+      if ((start - c).norm() < radius) start = p;
     window.start = start;
     const std::size_t end = std::min(w.corridor.portals.size(), w.at + kCornerWindow);
     window.portals.assign(w.corridor.portals.begin() + static_cast<std::ptrdiff_t>(w.at),
@@ -392,6 +402,7 @@ struct Simulation::State {
     } else {
       const planning::CorridorPortal& last = window.portals.back();
       window.goal = (last.left + last.right) / 2;
+      window.goal_corners.clear();
     }
     window.start_corners = corners;
     const std::vector<Vec2> line = planning::string_pull(window, radius);

@@ -246,13 +246,21 @@ void draw_destinations(Placement& place, const SpawnerSpec& s, std::size_t spawn
   std::vector<char> failed(agents.size() - first, 0);
   tbb::parallel_for(std::size_t{first}, agents.size(), [&](std::size_t i) {
     PendingAgent& a = agents[i];
+    std::vector<std::uint32_t> near;
+    // Walked up to within the radius: the point must keep the body clear of walls.
+    const double clearance = a.params.radius + kSpawnWallGap;
+    const auto clear_of_walls = [&](const Vec2& p) {
+      near.clear();
+      place.walls.near(p, clearance, near);
+      return near.empty();
+    };
     Rng rng(place.scene.simulation.seed, kDestinationStream + (spawner_index << 24) + (i - first));
     planning::HierarchicalPlanner& planner = planners.local();
     for (int draw = 0; draw < kDestinationDraws; ++draw) {
       const Vec2 p(rng.uniform(box.min.x(), box.max.x()), rng.uniform(box.min.y(), box.max.y()));
       if ((p - a.params.position).norm() < rule.min_distance) continue;
       const std::uint32_t cell = place.cell_at(p);
-      if (cell == planning::no_cell) continue;
+      if (cell == planning::no_cell || !clear_of_walls(p)) continue;
       const planning::PathResult path =
           planner.find_path({a.params.position, p, a.cell, cell, radius_class(a.params.radius)});
       if (!path.found) continue;

@@ -57,6 +57,10 @@ struct AvoidanceParams {
   // touching on every side can only stand still (every move approaches
   // someone); a few centimetres keep the room that lets a jam swirl apart.
   double clearpath_margin = 0.05;
+  // ClearPath: the gap [m] kept from walls. Smaller than between agents:
+  // walls do not swirl, and a seat row or a door the navmesh admits for a
+  // radius must stay passable (a 0.45 m row for 0.2 m agents).
+  double clearpath_wall_margin = 0.01;
   // ClearPath-1 only: the clearance pass (clearance.hpp) removes the
   // conflicts that the agents' independent choices leave.
   bool enforce_clearance = true;
