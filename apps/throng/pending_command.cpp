@@ -8,7 +8,6 @@ int run_pending(const std::string& command) {
   static const std::map<std::string, std::string> arrives_with = {
       {"bake", "the bake pipeline (slice, CDT, bottlenecks, convex cells, abstraction tree, roadmap)"},
       {"path", "hierarchical path planning over a baked .navmesh"},
-      {"run", "the simulation runtime and scene files"},
       {"render", "off-screen OSMesa rendering of finished runs"},
       {"bench", "the scenario and kernel benchmarks"},
   };
