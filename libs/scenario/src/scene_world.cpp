@@ -134,6 +134,16 @@ void collect_walls(const navmesh::CellMesh& mesh, SceneWorld& world) {
           {mesh.vertices[cell.vertices[e]], mesh.vertices[cell.vertices[(e + 1) % cell.vertices.size()]]});
     }
   }
+  world.cell_corners_begin.assign(1, 0);
+  for (const navmesh::ConvexCell& cell : mesh.cells) {
+    const std::size_t n = cell.vertices.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool wall_before = cell.edge_portal[(k + n - 1) % n] == navmesh::CellMesh::no_portal;
+      const bool wall_after = cell.edge_portal[k] == navmesh::CellMesh::no_portal;
+      if (wall_before != wall_after) world.cell_corners.push_back(mesh.vertices[cell.vertices[k]]);
+    }
+    world.cell_corners_begin.push_back(static_cast<std::uint32_t>(world.cell_corners.size()));
+  }
   world.cell_walls_begin.assign(1, 0);
   std::vector<std::uint32_t> list;
   for (std::size_t c = 0; c < mesh.cells.size(); ++c) {

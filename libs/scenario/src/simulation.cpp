@@ -18,6 +18,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <span>
 
 namespace throng::scenario {
 
@@ -365,20 +366,11 @@ struct Simulation::State {
   // such a corner the heading is the first leg of the string-pulled path
   // through the next few portals, which keeps the radius from the corners.
   Vec2 corner_aware_direction(const Walker& w, const Vec2& p, double radius) const {
-    const navmesh::CellMesh& mesh = world.navmesh->cells;
-    const navmesh::ConvexCell& cell = mesh.cells[w.cell];
-    const std::size_t n = cell.vertices.size();
-    thread_local std::vector<Vec2> corners;  // per-step scratch: no allocation per agent
-    corners.clear();
-    bool near = false;
-    for (std::size_t k = 0; k < n; ++k) {
-      const bool wall_before = cell.edge_portal[(k + n - 1) % n] == navmesh::CellMesh::no_portal;
-      const bool wall_after = cell.edge_portal[k] == navmesh::CellMesh::no_portal;
-      if (wall_before == wall_after) continue;  // inside a wall or between portals: no corner to round
-      const Vec2& c = mesh.vertices[cell.vertices[k]];
-      corners.push_back(c);
-      near = near || (c - p).norm() < radius + kCornerReach;
-    }
+    const std::span<const Vec2> corners(world.cell_corners.data() + world.cell_corners_begin[w.cell],
+                                        world.cell_corners_begin[w.cell + 1] - world.cell_corners_begin[w.cell]);
+    const double reach = radius + kCornerReach;
+    const bool near = std::any_of(corners.begin(), corners.end(),
+                                  [&](const Vec2& c) { return (c - p).squaredNorm() < reach * reach; });
     if (!near) return planning::visual_direction(w.corridor, w.at, p, radius, w.min_angle_rad).direction;
     thread_local planning::Corridor window;
     // Start from where the body would just clear every corner, so that a
@@ -404,7 +396,7 @@ struct Simulation::State {
       window.goal = (last.left + last.right) / 2;
       window.goal_corners.clear();
     }
-    window.start_corners = corners;
+    window.start_corners.assign(corners.begin(), corners.end());
     const std::vector<Vec2> line = planning::string_pull(window, radius);
     const Vec2 d = (line.size() > 1 ? line[1] : window.goal) - p;
     const double len = d.norm();

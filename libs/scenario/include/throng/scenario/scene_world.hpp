@@ -36,6 +36,10 @@ struct SceneWorld {
   // the cells sharing a portal with it: what an agent in the cell avoids.
   std::vector<std::uint32_t> cell_walls_begin;  // cells + 1 offsets
   std::vector<std::uint32_t> cell_walls;
+  // Per navmesh cell, its corners where a wall meets a portal (door jambs,
+  // row ends): where a body can graze what the funnel-cone does not see.
+  std::vector<std::uint32_t> cell_corners_begin;  // cells + 1 offsets
+  std::vector<Vec2> cell_corners;
   std::vector<GoalSite> goals;                // in scene order
   Aabb2 bounds;                               // [m] walkable area (open: agents' starts and walls, grown later)
   double floor_z = 0;                         // [m] of the one level
