@@ -32,8 +32,8 @@ constexpr double kProgressDistance = 1.0;    // [m] moving this far from where i
 constexpr double kReplanInterval = 2.0;      // [s] an agent without a path tries again this often
 constexpr std::size_t kCorridorLookahead = 8;  // cells ahead (and 2 behind) in which an agent stays on its corridor
 constexpr std::uint64_t kPerturbationStream = 0x5045'0000'0000ull;
-// Gridlock breaking: an agent that has walked slower than this share of its
-// preferred speed for kBlockedFor seconds tries a random heading within
+// Gridlock breaking: an agent that has made less progress than this share of
+// its preferred velocity for kBlockedFor seconds tries a random heading within
 // ±kDetourAngle of its preferred one for kDetourFor seconds. Dense jams at
 // doors (agents pressed together on all sides, each allowed only to stand)
 // otherwise never dissolve.
@@ -443,8 +443,10 @@ struct Simulation::State {
       if (!w.walking()) return;
       const Vec2 p(agents.px[i], agents.py[i]);
       if (!world.open()) relocate(w, p);
-      const double pref = std::hypot(agents.pref_vx[i], agents.pref_vy[i]);
-      if (v.norm() < kBlockedSpeedShare * pref)
+      // Progress along the preferred velocity, not speed: two agents that
+      // keep backing away from each other in an aisle are blocked too.
+      const Vec2 pref(agents.pref_vx[i], agents.pref_vy[i]);
+      if (v.dot(pref) < kBlockedSpeedShare * pref.squaredNorm())
         w.blocked_s += dt;
       else
         w.blocked_s = 0;
