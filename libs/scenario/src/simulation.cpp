@@ -153,7 +153,6 @@ struct Simulation::State {
   // waits (a flow into a crowded region).
   void release_due() {
     const double now = time() + 1e-9;
-    std::vector<std::size_t> waiting;
     while (released < pending.size() && pending[released].release_s <= now) {
       PendingAgent& p = pending[released];
       if (!spot_free(p)) break;  // later agents of the same flow wait behind it
@@ -211,7 +210,7 @@ struct Simulation::State {
       const Walker& w = walkers[i];
       if (!w.walking() || w.target().goal < 0) continue;
       const auto g = static_cast<std::size_t>(w.target().goal);
-      any = any || world_goal_reconsidered(g);
+      any = any || goal_reconsidered(g);
       if ((Vec2(agents.px[i], agents.py[i]) - world.goals[g].target).norm() <= kQueueReach) ++queue[g];
     }
     if (!any) return;
@@ -219,7 +218,7 @@ struct Simulation::State {
       Walker& w = walkers[i];
       const SpawnerSpec& spawner = scene.spawners[w.spawner];
       if (!w.walking() || !w.final_target() || w.target().goal < 0 || w.cell == planning::no_cell ||
-          spawner.goal.exit != ExitChoice::nearest || !world_goal_reconsidered(static_cast<std::size_t>(w.target().goal)))
+          spawner.goal.exit != ExitChoice::nearest || !goal_reconsidered(static_cast<std::size_t>(w.target().goal)))
         return;
       const Vec2 p(agents.px[i], agents.py[i]);
       const double speed = std::max(0.1, agents.preferred_speed[i]);
@@ -243,7 +242,7 @@ struct Simulation::State {
     });
   }
 
-  bool world_goal_reconsidered(std::size_t goal) const {
+  bool goal_reconsidered(std::size_t goal) const {
     return scene.goals[goal].reconsider_when_congested;
   }
 
