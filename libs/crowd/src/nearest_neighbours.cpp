@@ -92,8 +92,10 @@ void filter_neighbours(const AgentState& agents, const WallIndex& walls, const N
         if (kept[i].size() >= query.max_neighbours) break;
         const Vec2 q{agents.px[j], agents.py[j]};
         if ((q - p).squaredNorm() > max_d2) continue;
+        // Agents of one group (one navmesh cell) share their walls: test them once.
         const bool blocked = candidates ? walls.blocks_among(p, q, candidates->of_agent(i)) ||
-                                              walls.blocks_among(p, q, candidates->of_agent(j))
+                                              (!candidates->same_group(i, j) &&
+                                               walls.blocks_among(p, q, candidates->of_agent(j)))
                                         : walls.blocks(p, q);
         if (!blocked) kept[i].push_back(j);
       }

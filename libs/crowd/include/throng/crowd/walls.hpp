@@ -20,6 +20,9 @@ struct WallCandidates {
   std::span<const std::uint32_t> group_of_agent;  // per slot
   std::span<const std::uint32_t> group_begin;     // groups + 1 offsets into walls
   std::span<const std::uint32_t> walls;
+  bool same_group(std::size_t a, std::size_t b) const {
+    return a < group_of_agent.size() && b < group_of_agent.size() && group_of_agent[a] == group_of_agent[b];
+  }
   std::span<const std::uint32_t> of_agent(std::size_t slot) const {
     if (slot >= group_of_agent.size() || group_of_agent[slot] == no_group) return {};
     const std::uint32_t g = group_of_agent[slot];
