@@ -1,6 +1,7 @@
 // End-to-end tests of the command line: every subcommand has help, usage
 // errors exit 2, bad input exits 1, and every failure is one "error:" line.
 #include "model_files.hpp"
+#include "expect_error.hpp"
 #include "run_program.hpp"
 
 #include <gtest/gtest.h>
@@ -10,13 +11,6 @@ namespace {
 
 RunResult throng(const std::vector<std::string>& args) { return run_program(THRONG_EXE, args); }
 
-void expect_one_error(const RunResult& r, int code, const std::string& fragment) {
-  EXPECT_EQ(r.signal, 0);
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_EQ(r.error_lines(), 1) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-}
 
 TEST(Cli, VersionAndHelp) {
   const RunResult version = throng({"--version"});

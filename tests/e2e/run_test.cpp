@@ -2,6 +2,7 @@
 // agents, determinism across thread counts, the optional trajectory
 // outputs, an open scene, and bad input as one error line.
 #include "model_files.hpp"
+#include "expect_error.hpp"
 #include "run_program.hpp"
 
 #include "throng/scenario/trajectory_file.hpp"
@@ -30,13 +31,6 @@ constexpr std::size_t kAgents = 40;
 
 RunResult throng(const std::vector<std::string>& args) { return run_program(THRONG_EXE, args); }
 
-void expect_one_error(const RunResult& r, int code, const std::string& fragment) {
-  EXPECT_EQ(r.signal, 0);
-  EXPECT_EQ(r.exit_code, code) << r.err;
-  EXPECT_EQ(r.error_lines(), 1) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-}
 
 // One folder per process (CTest runs the tests as parallel processes); the
 // bake cache inside it is shared by the runs of this process, so the building

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <set>
 #include <span>
 
 namespace throng::scenario {
@@ -139,12 +140,17 @@ struct Simulation::State {
     counts.to_spawn = pending.size();
     finished_at_goal.assign(world.goals.size(), 0);
     exits_at_last_look.assign(world.goals.size(), 0);
-    // Fields of every exit someone may switch to, built before the parallel loop reads them.
-    for (std::size_t g = 0; g < scene.goals.size() && !world.open(); ++g)
-      if (scene.goals[g].reconsider_when_congested)
-        for (const PendingAgent& a : pending)
-          for (std::size_t e = 0; e < world.goals.size(); ++e)
-            if (world.goals[e].kind == GoalKind::exit) fields.get(static_cast<std::int32_t>(e), a.params.radius);
+    // Fields of every exit someone may switch to, one per radius class,
+    // built before the parallel loop reads them.
+    const bool reconsidered = std::any_of(scene.goals.begin(), scene.goals.end(),
+                                          [](const GoalSpec& g) { return g.reconsider_when_congested; });
+    if (reconsidered && !world.open()) {
+      std::set<double> classes;
+      for (const PendingAgent& a : pending) classes.insert(detail::radius_class(a.params.radius));
+      for (const double radius : classes)
+        for (std::size_t e = 0; e < world.goals.size(); ++e)
+          if (world.goals[e].kind == GoalKind::exit) fields.get(static_cast<std::int32_t>(e), radius);
+    }
   }
 
   double time() const { return static_cast<double>(steps) * scene.simulation.dt; }

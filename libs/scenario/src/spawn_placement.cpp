@@ -93,12 +93,12 @@ struct Placement {
   std::uint32_t cell_at(const Vec2& p) const {
     return world.open() ? planning::no_cell : world.locator->locate(Vec3(p.x(), p.y(), world.floor_z));
   }
-  bool clear_of_walls(const Vec2& p, double radius) {
-    near.clear();
-    walls.near(p, radius + kSpawnWallGap, near);
-    for (const std::uint32_t w : near)
-      if (walls.walls()[w].distance(p) < radius + kSpawnWallGap) return false;
-    return true;
+  // A body of `radius` at p keeps kSpawnWallGap from every wall (near()
+  // lists exactly the walls within that reach). `scratch` is the caller's.
+  bool clear_of_walls(const Vec2& p, double radius, std::vector<std::uint32_t>& scratch) const {
+    scratch.clear();
+    walls.near(p, radius + kSpawnWallGap, scratch);
+    return scratch.empty();
   }
   [[noreturn]] void fail(const SpawnerSpec& s, const std::string& why) const {
     throw InputError(scene.file, region_key(s.region) + ": spawner \"" + s.name + "\" " + why, s.line);
@@ -129,7 +129,7 @@ struct Placement {
       if (!world.open() && cell_at(p) == planning::no_cell) continue;
       ++navigable;
       const double r = radii[out.size()];
-      if (!clear_of_walls(p, r) || (keep_apart && !placed.free(p, r))) continue;
+      if (!clear_of_walls(p, r, near) || (keep_apart && !placed.free(p, r))) continue;
       if (keep_apart) placed.add(p, r);
       out.push_back(p);
     }
@@ -246,21 +246,15 @@ void draw_destinations(Placement& place, const SpawnerSpec& s, std::size_t spawn
   std::vector<char> failed(agents.size() - first, 0);
   tbb::parallel_for(std::size_t{first}, agents.size(), [&](std::size_t i) {
     PendingAgent& a = agents[i];
-    std::vector<std::uint32_t> near;
-    // Walked up to within the radius: the point must keep the body clear of walls.
-    const double clearance = a.params.radius + kSpawnWallGap;
-    const auto clear_of_walls = [&](const Vec2& p) {
-      near.clear();
-      place.walls.near(p, clearance, near);
-      return near.empty();
-    };
+    std::vector<std::uint32_t> near;  // this task's scratch: the placement's own is not shared
     Rng rng(place.scene.simulation.seed, kDestinationStream + (spawner_index << 24) + (i - first));
     planning::HierarchicalPlanner& planner = planners.local();
     for (int draw = 0; draw < kDestinationDraws; ++draw) {
       const Vec2 p(rng.uniform(box.min.x(), box.max.x()), rng.uniform(box.min.y(), box.max.y()));
       if ((p - a.params.position).norm() < rule.min_distance) continue;
       const std::uint32_t cell = place.cell_at(p);
-      if (cell == planning::no_cell || !clear_of_walls(p)) continue;
+      // Walked up to within the radius: the point must keep the body clear of walls.
+      if (cell == planning::no_cell || !place.clear_of_walls(p, a.params.radius, near)) continue;
       const planning::PathResult path =
           planner.find_path({a.params.position, p, a.cell, cell, radius_class(a.params.radius)});
       if (!path.found) continue;
