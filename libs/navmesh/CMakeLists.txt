@@ -3,9 +3,14 @@ set(THRONG_NAVMESH_SOURCES
   src/bake_params.cpp
   src/bake_context.cpp
   src/slice.cpp
+  src/slice_rays.cpp
+  src/slice_levels.cpp
+  src/slice_obstacles.cpp
+  src/slice_borders.cpp
   src/navigable_area.cpp
   src/refine_bottlenecks.cpp
   src/merge_cells.cpp
+  src/cells.cpp
   src/topology.cpp
   src/abstraction.cpp
   src/roadmap.cpp
