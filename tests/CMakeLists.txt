@@ -16,7 +16,7 @@ function(throng_add_test name label)
 endfunction()
 
 throng_add_test(core_tests unit
-  SOURCES core/rng_test.cpp core/predicates_test.cpp core/geometry_test.cpp core/hash_test.cpp
+  SOURCES core/rng_test.cpp core/predicates_test.cpp core/geometry_test.cpp core/hash_test.cpp core/binary_io_test.cpp
   LIBS throng::core)
 throng_add_test(mesh_tests unit
   SOURCES mesh/load_model_test.cpp mesh/model_files.cpp

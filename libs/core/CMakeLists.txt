@@ -1,4 +1,5 @@
 throng_add_library(core
+  src/binary_io.cpp
   src/error.cpp
   src/hash.cpp
   src/log.cpp

@@ -6,11 +6,10 @@
 // the host: the same NavMesh always gives the same bytes.
 #include "throng/navmesh/navmesh_file.hpp"
 
+#include "throng/core/binary_io.hpp"
 #include "throng/core/error.hpp"
 #include "throng/core/hash.hpp"
 
-#include <bit>
-#include <cstring>
 #include <fstream>
 #include <string_view>
 
@@ -18,112 +17,35 @@ namespace throng::navmesh {
 
 namespace {
 
-constexpr std::string_view magic = "THRNGNAV";
-constexpr std::size_t header_bytes = 8 + 4 + 4 + 8 + 8;
-static_assert(std::endian::native == std::endian::little, "the .navmesh writer assumes a little-endian host");
+constexpr std::string_view kMagic = "THRNGNAV";
+constexpr std::size_t kHeaderBytes = 8 + 4 + 4 + 8 + 8;
+// Far above any bake so far (a few MB), low enough that a stray huge file is
+// refused instead of filling the memory.
+constexpr std::uint64_t kMaxFileBytes = std::uint64_t{2} << 30;
 
-class Writer {
- public:
-  template <typename T>
-  void pod(T value) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const char*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
-  }
-  void u8(std::uint8_t v) { pod(v); }
-  void u32(std::uint32_t v) { pod(v); }
-  void i32(std::int32_t v) { pod(v); }
-  void u64(std::uint64_t v) { pod(v); }
-  void f64(double v) { pod(v); }
-  void size(std::size_t n) { u64(n); }
-  void vec2(const Vec2& v) { f64(v.x()), f64(v.y()); }
-  void vec3(const Vec3& v) { f64(v.x()), f64(v.y()), f64(v.z()); }
-  void str(const std::string& s) {
-    size(s.size());
-    bytes_.insert(bytes_.end(), s.begin(), s.end());
-  }
-  template <typename T, typename F>
-  void list(const std::vector<T>& items, F each) {
-    size(items.size());
-    for (const T& item : items) each(item);
-  }
-  const std::string& bytes() const { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-class Reader {
- public:
-  Reader(std::string_view bytes, const std::filesystem::path& path) : bytes_(bytes), path_(path) {}
-
-  template <typename T>
-  T pod() {
-    need(sizeof(T));
-    T value;
-    std::memcpy(&value, bytes_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return value;
-  }
-  std::uint8_t u8() { return pod<std::uint8_t>(); }
-  std::uint32_t u32() { return pod<std::uint32_t>(); }
-  std::int32_t i32() { return pod<std::int32_t>(); }
-  std::uint64_t u64() { return pod<std::uint64_t>(); }
-  double f64() { return pod<double>(); }
-  Vec2 vec2() {
-    const double x = f64();
-    return {x, f64()};
-  }
-  Vec3 vec3() {
-    const double x = f64(), y = f64();
-    return {x, y, f64()};
-  }
-  // A count of items, each at least `min_item_bytes` long: checked against
-  // what is left, so a corrupt length cannot make us allocate gigabytes.
-  std::size_t size(std::size_t min_item_bytes = 1) {
-    const std::uint64_t n = u64();
-    if (min_item_bytes > 0 && n > (bytes_.size() - at_) / min_item_bytes) corrupt("a length runs past the end");
-    return static_cast<std::size_t>(n);
-  }
-  std::string str() {
-    const std::size_t n = size();
-    std::string s(bytes_.substr(at_, n));
-    at_ += n;
-    return s;
-  }
-  template <typename T, typename F>
-  std::vector<T> list(std::size_t min_item_bytes, F each) {
-    const std::size_t n = size(min_item_bytes);
-    std::vector<T> items;
-    items.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) items.push_back(each());
-    return items;
-  }
-  bool done() const { return at_ == bytes_.size(); }
-  [[noreturn]] void corrupt(const std::string& why) const {
-    throw InputError(path_, "corrupted .navmesh file: " + why);
-  }
-
- private:
-  void need(std::size_t n) const {
-    if (bytes_.size() - at_ < n) corrupt("unexpected end of data");
-  }
-  std::string_view bytes_;
-  const std::filesystem::path& path_;
-  std::size_t at_ = 0;
-};
+// The Vec2 and Vec3 of the format: their coordinates as f64, in order.
+void put_vec2(BinaryWriter& w, const Vec2& v) { w.f64(v.x()), w.f64(v.y()); }
+void put_vec3(BinaryWriter& w, const Vec3& v) { w.f64(v.x()), w.f64(v.y()), w.f64(v.z()); }
+Vec2 get_vec2(BinaryReader& r) {
+  const double x = r.f64();
+  return {x, r.f64()};
+}
+Vec3 get_vec3(BinaryReader& r) {
+  const double x = r.f64(), y = r.f64();
+  return {x, y, r.f64()};
+}
 
 // ---- writing -------------------------------------------------------------
 
-void write_params(Writer& w, const BakeParams& p) {
+void write_params(BinaryWriter& w, const BakeParams& p) {
   w.f64(p.step_height), w.f64(p.head_height), w.f64(p.max_slope_deg), w.f64(p.cell_size);
-  w.list(p.seeds, [&](const Vec3& s) { w.vec3(s); });
+  w.list(p.seeds, [&](const Vec3& s) { put_vec3(w, s); });
   w.f64(p.min_region_area), w.f64(p.min_region_fraction), w.f64(p.collinear_angle_deg), w.f64(p.collinear_distance);
   w.i32(p.key_points), w.f64(p.agent_radius), w.i32(p.max_node_boundary_keys);
 }
 
-void write_triangulation(Writer& w, const Triangulation& t) {
-  w.list(t.vertices, [&](const Vec2& v) { w.vec2(v); });
+void write_triangulation(BinaryWriter& w, const Triangulation& t) {
+  w.list(t.vertices, [&](const Vec2& v) { put_vec2(w, v); });
   w.list(t.vertex_generated, [&](std::uint8_t g) { w.u8(g); });
   w.list(t.triangles, [&](const auto& tri) {
     for (auto i : tri) w.u32(i);
@@ -137,18 +59,19 @@ void write_triangulation(Writer& w, const Triangulation& t) {
   w.list(t.navigable, [&](std::uint8_t n) { w.u8(n); });
 }
 
-void write_cells(Writer& w, const CellMesh& m) {
-  w.list(m.vertices, [&](const Vec2& v) { w.vec2(v); });
+void write_cells(BinaryWriter& w, const CellMesh& m) {
+  w.list(m.vertices, [&](const Vec2& v) { put_vec2(w, v); });
   w.list(m.level_heights, [&](double h) { w.f64(h); });
   w.list(m.cells, [&](const ConvexCell& c) {
     w.list(c.vertices, [&](std::uint32_t v) { w.u32(v); });
     w.list(c.edge_portal, [&](std::int32_t p) { w.i32(p); });
     w.u32(c.level), w.f64(c.area);
   });
-  w.list(m.portals, [&](const Portal& p) { w.u32(p.a), w.u32(p.b), w.u32(p.cells[0]), w.u32(p.cells[1]), w.f64(p.width); });
+  w.list(m.portals,
+         [&](const Portal& p) { w.u32(p.a), w.u32(p.b), w.u32(p.cells[0]), w.u32(p.cells[1]), w.f64(p.width); });
 }
 
-void write_tree(Writer& w, const AbstractionTree& t) {
+void write_tree(BinaryWriter& w, const AbstractionTree& t) {
   w.u32(t.leaf_count), w.u32(t.root), w.u32(t.depth);
   w.list(t.nodes, [&](const AbstractNode& n) {
     w.list(n.children, [&](std::uint32_t c) { w.u32(c); });
@@ -157,9 +80,9 @@ void write_tree(Writer& w, const AbstractionTree& t) {
   });
 }
 
-void write_roadmap(Writer& w, const Roadmap& r) {
+void write_roadmap(BinaryWriter& w, const Roadmap& r) {
   w.u32(r.keys_per_portal);
-  w.list(r.key_points, [&](const KeyPoint& k) { w.vec2(k.position), w.u32(k.portal); });
+  w.list(r.key_points, [&](const KeyPoint& k) { put_vec2(w, k.position), w.u32(k.portal); });
   w.list(r.paths, [&](const RoadmapPath& p) {
     w.u32(p.from), w.u32(p.to), w.f64(p.length), w.u32(p.first_part), w.u32(p.part_count);
   });
@@ -168,40 +91,39 @@ void write_roadmap(Writer& w, const Roadmap& r) {
   w.list(r.node_has_paths, [&](std::uint8_t h) { w.u8(h); });
 }
 
-std::string payload_of(const NavMesh& n) {
-  Writer w;
+BinaryWriter payload_of(const NavMesh& n) {
+  BinaryWriter w;
   write_params(w, n.params);
   w.u64(n.source_hash);
-  w.str(n.source_name);
-  w.size(n.counts.size());
-  for (const auto& [name, value] : n.counts) w.str(name), w.f64(value);
+  w.string(n.source_name);
+  w.list(n.counts, [&](const auto& count) { w.string(count.first), w.f64(count.second); });
   w.list(n.levels, [&](const LevelStages& l) {
     w.f64(l.height), w.f64(l.navigable_area_m2);
-    w.list(l.obstacles, [&](const Segment2& s) { w.vec2(s.a), w.vec2(s.b); });
+    w.list(l.obstacles, [&](const Segment2& s) { put_vec2(w, s.a), put_vec2(w, s.b); });
     write_triangulation(w, l.cdt);
     write_triangulation(w, l.refined);
   });
   write_cells(w, n.cells);
   write_tree(w, n.tree);
   write_roadmap(w, n.roadmap);
-  return w.bytes();
+  return w;
 }
 
 // ---- reading -------------------------------------------------------------
 
-BakeParams read_params(Reader& r) {
+BakeParams read_params(BinaryReader& r) {
   BakeParams p;
   p.step_height = r.f64(), p.head_height = r.f64(), p.max_slope_deg = r.f64(), p.cell_size = r.f64();
-  p.seeds = r.list<Vec3>(24, [&] { return r.vec3(); });
+  p.seeds = r.list<Vec3>(24, [&] { return get_vec3(r); });
   p.min_region_area = r.f64(), p.min_region_fraction = r.f64();
   p.collinear_angle_deg = r.f64(), p.collinear_distance = r.f64();
   p.key_points = r.i32(), p.agent_radius = r.f64(), p.max_node_boundary_keys = r.i32();
   return p;
 }
 
-Triangulation read_triangulation(Reader& r) {
+Triangulation read_triangulation(BinaryReader& r) {
   Triangulation t;
-  t.vertices = r.list<Vec2>(16, [&] { return r.vec2(); });
+  t.vertices = r.list<Vec2>(16, [&] { return get_vec2(r); });
   t.vertex_generated = r.list<std::uint8_t>(1, [&] { return r.u8(); });
   t.triangles = r.list<std::array<std::uint32_t, 3>>(12, [&] {
     std::array<std::uint32_t, 3> a{};
@@ -222,20 +144,20 @@ Triangulation read_triangulation(Reader& r) {
   const std::size_t n = t.triangles.size();
   if (t.vertex_generated.size() != t.vertices.size() || t.neighbours.size() != n || t.constrained.size() != n ||
       t.navigable.size() != n)
-    r.corrupt("triangulation arrays disagree in length");
+    r.fail("triangulation arrays disagree in length");
   for (std::size_t f = 0; f < n; ++f)
     for (int k = 0; k < 3; ++k) {
-      if (t.triangles[f][k] >= t.vertices.size()) r.corrupt("a triangle refers to a missing vertex");
+      if (t.triangles[f][k] >= t.vertices.size()) r.fail("a triangle refers to a missing vertex");
       const std::int32_t nb = t.neighbours[f][k];
       if (nb != Triangulation::no_neighbour && (nb < 0 || static_cast<std::size_t>(nb) >= n))
-        r.corrupt("a triangle refers to a missing neighbour");
+        r.fail("a triangle refers to a missing neighbour");
     }
   return t;
 }
 
-CellMesh read_cells(Reader& r) {
+CellMesh read_cells(BinaryReader& r) {
   CellMesh m;
-  m.vertices = r.list<Vec2>(16, [&] { return r.vec2(); });
+  m.vertices = r.list<Vec2>(16, [&] { return get_vec2(r); });
   m.level_heights = r.list<double>(8, [&] { return r.f64(); });
   m.cells = r.list<ConvexCell>(28, [&] {
     ConvexCell c;
@@ -250,22 +172,22 @@ CellMesh read_cells(Reader& r) {
     return p;
   });
   for (const ConvexCell& c : m.cells) {
-    if (c.vertices.size() < 3 || c.edge_portal.size() != c.vertices.size()) r.corrupt("a cell has a broken loop");
+    if (c.vertices.size() < 3 || c.edge_portal.size() != c.vertices.size()) r.fail("a cell has a broken loop");
     for (auto v : c.vertices)
-      if (v >= m.vertices.size()) r.corrupt("a cell refers to a missing vertex");
+      if (v >= m.vertices.size()) r.fail("a cell refers to a missing vertex");
     for (auto p : c.edge_portal)
       if (p != CellMesh::no_portal && (p < 0 || static_cast<std::size_t>(p) >= m.portals.size()))
-        r.corrupt("a cell refers to a missing portal");
-    if (c.level >= m.level_heights.size()) r.corrupt("a cell refers to a missing level");
+        r.fail("a cell refers to a missing portal");
+    if (c.level >= m.level_heights.size()) r.fail("a cell refers to a missing level");
   }
   for (const Portal& p : m.portals)
     if (p.a >= m.vertices.size() || p.b >= m.vertices.size() || p.cells[0] >= m.cells.size() ||
         p.cells[1] >= m.cells.size())
-      r.corrupt("a portal refers to a missing vertex or cell");
+      r.fail("a portal refers to a missing vertex or cell");
   return m;
 }
 
-AbstractionTree read_tree(Reader& r, const CellMesh& cells) {
+AbstractionTree read_tree(BinaryReader& r, const CellMesh& cells) {
   AbstractionTree t;
   t.leaf_count = r.u32(), t.root = r.u32(), t.depth = r.u32();
   t.nodes = r.list<AbstractNode>(32, [&] {
@@ -276,28 +198,28 @@ AbstractionTree read_tree(Reader& r, const CellMesh& cells) {
     return n;
   });
   const std::size_t n = t.nodes.size();
-  if (t.leaf_count != cells.cells.size() || t.leaf_count > n) r.corrupt("the tree does not match the cells");
-  if (n > 0 && t.root >= n) r.corrupt("the tree's root is missing");
+  if (t.leaf_count != cells.cells.size() || t.leaf_count > n) r.fail("the tree does not match the cells");
+  if (n > 0 && t.root >= n) r.fail("the tree's root is missing");
   // Children always come before their parents (the bake numbers them so):
   // checking it rules out cycles, which would make every walk up or down loop.
   for (std::size_t i = 0; i < n; ++i) {
     const AbstractNode& node = t.nodes[i];
     if (node.parent != AbstractNode::none && (node.parent >= n || node.parent <= i))
-      r.corrupt("a tree node has a missing or misplaced parent");
+      r.fail("a tree node has a missing or misplaced parent");
     for (auto c : node.children)
-      if (c >= i) r.corrupt("a tree node has a missing or misplaced child");
+      if (c >= i) r.fail("a tree node has a missing or misplaced child");
     for (auto p : node.boundary_portals)
-      if (p >= cells.portals.size()) r.corrupt("a tree node refers to a missing portal");
+      if (p >= cells.portals.size()) r.fail("a tree node refers to a missing portal");
   }
   return t;
 }
 
-Roadmap read_roadmap(Reader& r, const CellMesh& cells, const AbstractionTree& tree) {
+Roadmap read_roadmap(BinaryReader& r, const CellMesh& cells, const AbstractionTree& tree) {
   Roadmap m;
   m.keys_per_portal = r.u32();
   m.key_points = r.list<KeyPoint>(20, [&] {
     KeyPoint k;
-    k.position = r.vec2(), k.portal = r.u32();
+    k.position = get_vec2(r), k.portal = r.u32();
     return k;
   });
   m.paths = r.list<RoadmapPath>(24, [&] {
@@ -313,37 +235,37 @@ Roadmap read_roadmap(Reader& r, const CellMesh& cells, const AbstractionTree& tr
   m.node_first_path = r.list<std::uint32_t>(4, [&] { return r.u32(); });
   m.node_has_paths = r.list<std::uint8_t>(1, [&] { return r.u8(); });
   if (m.keys_per_portal < 1 || m.key_points.size() != cells.portals.size() * m.keys_per_portal)
-    r.corrupt("the roadmap's key points do not match the portals");
+    r.fail("the roadmap's key points do not match the portals");
   for (std::size_t i = 0; i < m.key_points.size(); ++i)
-    if (m.key_points[i].portal != i / m.keys_per_portal) r.corrupt("a key point is filed under the wrong portal");
+    if (m.key_points[i].portal != i / m.keys_per_portal) r.fail("a key point is filed under the wrong portal");
   for (const RoadmapPath& p : m.paths)
     if (p.from >= m.key_points.size() || p.to >= m.key_points.size() ||
         static_cast<std::uint64_t>(p.first_part) + p.part_count > m.parts.size())
-      r.corrupt("a roadmap path refers to missing key points or parts");
+      r.fail("a roadmap path refers to missing key points or parts");
   for (const PathRef& p : m.parts)
-    if (p.node >= tree.nodes.size() || p.path >= m.paths.size()) r.corrupt("a path part refers to a missing path");
+    if (p.node >= tree.nodes.size() || p.path >= m.paths.size()) r.fail("a path part refers to a missing path");
   if (m.node_first_path.size() != tree.nodes.size() + 1 || m.node_has_paths.size() != tree.nodes.size())
-    r.corrupt("the roadmap does not match the tree");
+    r.fail("the roadmap does not match the tree");
   for (std::size_t i = 0; i + 1 < m.node_first_path.size(); ++i)
-    if (m.node_first_path[i] > m.node_first_path[i + 1]) r.corrupt("the roadmap's path ranges are out of order");
-  if (m.node_first_path.back() != m.paths.size()) r.corrupt("the roadmap's path ranges do not cover its paths");
+    if (m.node_first_path[i] > m.node_first_path[i + 1]) r.fail("the roadmap's path ranges are out of order");
+  if (m.node_first_path.back() != m.paths.size()) r.fail("the roadmap's path ranges do not cover its paths");
   // A path is made of its own node's children's paths: referring to a node
   // at or above it would make expanding it loop.
   for (std::uint32_t node = 0; node + 1 < m.node_first_path.size(); ++node)
     for (std::uint32_t path = m.node_first_path[node]; path < m.node_first_path[node + 1]; ++path)
       for (std::uint32_t k = 0; k < m.paths[path].part_count; ++k)
-        if (m.parts[m.paths[path].first_part + k].node >= node) r.corrupt("a path part refers to a node not below it");
+        if (m.parts[m.paths[path].first_part + k].node >= node) r.fail("a path part refers to a node not below it");
   return m;
 }
 
-NavMesh parse_payload(Reader& r) {
+NavMesh parse_payload(BinaryReader& r) {
   NavMesh n;
   n.params = read_params(r);
   n.source_hash = r.u64();
-  n.source_name = r.str();
-  const std::size_t counts = r.size(16);
+  n.source_name = r.string();
+  const std::size_t counts = r.count(16);
   for (std::size_t i = 0; i < counts; ++i) {
-    std::string name = r.str();
+    std::string name = r.string();
     n.counts[name] = r.f64();
   }
   n.levels = r.list<LevelStages>(16, [&] {
@@ -351,7 +273,7 @@ NavMesh parse_payload(Reader& r) {
     l.height = r.f64(), l.navigable_area_m2 = r.f64();
     l.obstacles = r.list<Segment2>(32, [&] {
       Segment2 s;
-      s.a = r.vec2(), s.b = r.vec2();
+      s.a = get_vec2(r), s.b = get_vec2(r);
       return s;
     });
     l.cdt = read_triangulation(r);
@@ -361,74 +283,75 @@ NavMesh parse_payload(Reader& r) {
   n.cells = read_cells(r);
   n.tree = read_tree(r, n.cells);
   n.roadmap = read_roadmap(r, n.cells, n.tree);
-  if (!r.done()) r.corrupt("unexpected bytes after the roadmap");
+  if (!r.at_end()) r.fail("unexpected bytes after the roadmap");
   return n;
 }
 
-std::string read_all(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a .navmesh file");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path, "cannot open file for reading");
-  std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  return bytes;
-}
+struct Header {
+  std::uint32_t version = 0;
+  std::uint64_t payload_bytes = 0;
+  std::uint64_t checksum = 0;
+};
 
-template <typename T>
-T header_field(const std::string& bytes, std::size_t offset) {
-  T v;
-  std::memcpy(&v, bytes.data() + offset, sizeof(T));
-  return v;
+Header read_header(std::string_view bytes, const std::filesystem::path& path) {
+  if (bytes.substr(0, kMagic.size()) != kMagic)
+    throw InputError(path, "not a Throng .navmesh file (wrong magic number)");
+  if (bytes.size() < kHeaderBytes) throw InputError(path, "truncated .navmesh file (incomplete header)");
+  BinaryReader r(bytes.substr(0, kHeaderBytes), path, "truncated .navmesh file", "header");
+  r.skip(kMagic.size());
+  Header h;
+  h.version = r.u32();
+  r.skip(4);  // reserved
+  h.payload_bytes = r.u64();
+  h.checksum = r.u64();
+  return h;
 }
 
 }  // namespace
 
 void write_navmesh(const NavMesh& navmesh, const std::filesystem::path& path) {
-  const std::string payload = payload_of(navmesh);
+  const BinaryWriter payload = payload_of(navmesh);
   Hasher hasher;
-  hasher.add(payload.data(), payload.size());
-  Writer header;
-  for (char c : magic) header.u8(static_cast<std::uint8_t>(c));
+  hasher.add(payload.buffer().data(), payload.size());
+  BinaryWriter header;
+  header.bytes(kMagic);
   header.u32(navmesh_format_version);
   header.u32(0);
   header.u64(payload.size());
   header.u64(hasher.value());
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   if (!f) throw InputError(path, "cannot create file");
-  f.write(header.bytes().data(), static_cast<std::streamsize>(header.bytes().size()));
-  f.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+  header.write_to(f);
+  payload.write_to(f);
   f.flush();
   if (!f) throw InputError(path, "cannot write file (disk full?)");
 }
 
 bool is_navmesh_file(const std::filesystem::path& path) {
+  // Only a regular file: opening a pipe could block.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
   std::ifstream f(path, std::ios::binary);
-  char head[8] = {};
-  return f.read(head, sizeof head) && std::string_view(head, sizeof head) == magic;
+  char head[kMagic.size()] = {};
+  return f.read(head, sizeof head) && std::string_view(head, sizeof head) == kMagic;
 }
 
 NavMesh read_navmesh(const std::filesystem::path& path) {
-  const std::string bytes = read_all(path);
-  if (bytes.size() < magic.size() || std::string_view(bytes).substr(0, magic.size()) != magic)
-    throw InputError(path, "not a Throng .navmesh file (wrong magic number)");
-  if (bytes.size() < header_bytes) throw InputError(path, "truncated .navmesh file (incomplete header)");
-  const auto version = header_field<std::uint32_t>(bytes, 8);
-  if (version != navmesh_format_version)
-    throw InputError(path, ".navmesh format version " + std::to_string(version) + ", but this Throng reads version " +
+  const std::string bytes = read_file_bytes(path, kMaxFileBytes);
+  const Header h = read_header(bytes, path);
+  if (h.version != navmesh_format_version)
+    throw InputError(path, ".navmesh format version " + std::to_string(h.version) + ", but this Throng reads version " +
                                std::to_string(navmesh_format_version) + ": bake the model again");
-  const auto payload_bytes = header_field<std::uint64_t>(bytes, 16);
-  const auto checksum = header_field<std::uint64_t>(bytes, 24);
-  const std::size_t have = bytes.size() - header_bytes;
-  if (payload_bytes > have)
+  const std::size_t have = bytes.size() - kHeaderBytes;
+  if (h.payload_bytes > have)
     throw InputError(path, "truncated .navmesh file (" + std::to_string(have) + " of " +
-                               std::to_string(payload_bytes) + " payload bytes)");
-  if (payload_bytes < have) throw InputError(path, "corrupted .navmesh file: unexpected bytes after the payload");
-  const std::string_view payload = std::string_view(bytes).substr(header_bytes);
+                               std::to_string(h.payload_bytes) + " payload bytes)");
+  if (h.payload_bytes < have) throw InputError(path, "corrupted .navmesh file: unexpected bytes after the payload");
+  const std::string_view payload = std::string_view(bytes).substr(kHeaderBytes);
   Hasher hasher;
   hasher.add(payload.data(), payload.size());
-  if (hasher.value() != checksum) throw InputError(path, "corrupted .navmesh file (checksum mismatch)");
-  Reader reader(payload, path);
+  if (hasher.value() != h.checksum) throw InputError(path, "corrupted .navmesh file (checksum mismatch)");
+  BinaryReader reader(payload, path, "corrupted .navmesh file", "payload");
   return parse_payload(reader);
 }
 
