@@ -29,12 +29,14 @@ throng_add_test(crowd_clearpath_tests unit SOURCES crowd/clearpath_test.cpp LIBS
 throng_add_test(crowd_orca_tests unit SOURCES crowd/orca_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_reactive_tests unit SOURCES crowd/reactive_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_delaunay_tests unit SOURCES crowd/kinetic_delaunay_test.cpp LIBS throng::crowd)
-throng_add_test(crowd_world_tests unit SOURCES crowd/open_world_test.cpp LIBS throng::crowd)
+throng_add_test(crowd_collision_tests unit SOURCES crowd/collisions_test.cpp LIBS throng::crowd)
+throng_add_test(runtime_tests unit SOURCES runtime/open_simulation_test.cpp runtime/behaviour_metrics_test.cpp
+  LIBS throng::runtime throng::scenario TBB::tbb)
 throng_add_test(crowd_pclearpath_tests unit SOURCES crowd/pclearpath_test.cpp LIBS throng::crowd)
-throng_add_test(scenario_tests unit SOURCES scenario/scene_test.cpp scenario/scene_render_test.cpp scenario/runtime_test.cpp scenario/behaviour_metrics_test.cpp LIBS throng::scenario)
+throng_add_test(scenario_tests unit SOURCES scenario/open_scenarios_test.cpp scenario/scene_test.cpp scenario/scene_render_test.cpp scenario/runtime_test.cpp LIBS throng::scenario throng::output)
 throng_add_test(scenario_output_tests unit
-  SOURCES scenario/trajectory_file_test.cpp scenario/trajectory_export_test.cpp
-  LIBS throng::scenario SQLite::SQLite3)
+  SOURCES output/trajectory_file_test.cpp output/trajectory_export_test.cpp
+  LIBS throng::output throng::scenario SQLite::SQLite3)
 throng_add_test(render_tests unit
   SOURCES render/top_down_test.cpp render/png_test.cpp render/frame_sink_test.cpp
     render/text_test.cpp render/chart_test.cpp render/run_plots_test.cpp render/camera_test.cpp

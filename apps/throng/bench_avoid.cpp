@@ -1,5 +1,6 @@
 // `throng bench avoid`: the local models on the ClearPath paper's open
-// scenarios, side by side in one run: per-step time (median, with the
+// scenarios, run by the runtime with RVO2's benchmark rule for preferred
+// velocities and no speed-density cap, side by side in one run: per-step time (median, with the
 // neighbour / avoidance / integration breakdown) for each thread count, and
 // the collisions each model lets through.
 #include "cli_support.hpp"
@@ -8,7 +9,8 @@
 #include "throng/core/error.hpp"
 #include "throng/core/log.hpp"
 #include "throng/core/progress.hpp"
-#include "throng/crowd/open_world.hpp"
+#include "throng/runtime/simulation.hpp"
+#include "throng/scenario/open_scenarios.hpp"
 #include "throng/render/canvas.hpp"
 #include "throng/render/colormap.hpp"
 
@@ -84,34 +86,38 @@ AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crow
                  std::size_t steps, bool full, bool collisions, bool simd,
                  const std::optional<std::filesystem::path>& png) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(threads));
-  crowd::OpenScenario scenario = crowd::make_open_scenario(scenario_name);
+  const scenario::OpenScenario scenario = scenario::make_open_scenario(scenario_name);
   const std::size_t cap = full ? scenario.step_cap : std::min(steps, scenario.step_cap);
-  crowd::OpenWorldOptions options;
-  options.model = model;
-  options.graph = graph;
-  options.count_collisions = collisions;
-  options.avoidance.simd = simd;
-  crowd::OpenWorld world(std::move(scenario), options);
+  runtime::Parameters parameters;
+  parameters.local_model = model;
+  parameters.neighbour_graph = graph;
+  parameters.density_speed = false;
+  parameters.preferred_velocity = runtime::PreferredVelocityRule::benchmark;
+  const runtime::World world_geometry = scenario::open_world(scenario);
+  runtime::Simulation sim(scenario::open_runtime_spec(scenario, parameters), world_geometry,
+                            {.count_collisions = collisions, .simd = simd});
+  const auto all_arrived = [&] { return sim.counts().exited == sim.counts().to_spawn; };
 
   AvoidRun run;
   run.scenario = scenario_name;
   run.model = std::string(crowd::to_string(model));
   run.graph = std::string(crowd::to_string(graph));
   run.threads = threads;
-  run.agents = world.agents().size();
+  run.agents = sim.agents().size();
   std::vector<double> total, neighbours, avoidance, integration;
   ProgressBar bar(scenario_name + " " + run.model + " " + std::to_string(threads) + "t", cap, "steps");
   const std::size_t warmup = std::min<std::size_t>(20, cap / 10);
   TrajectoryPicture picture(std::max<std::size_t>(1, cap / 400));
-  if (png) picture.sample(world.agents(), 0);
-  while (world.steps() < cap && !(full && world.all_arrived())) {
-    const crowd::StepReport r = world.step();
-    if (png) picture.sample(world.agents(), world.steps());
+  if (png) picture.sample(sim.agents(), 0);
+  while (sim.steps() < cap && !(full && all_arrived())) {
+    const runtime::StepReport r = sim.step();
+    if (png) picture.sample(sim.agents(), sim.steps());
     if (r.step > warmup) {
-      neighbours.push_back(r.neighbours_s * 1e3);
-      avoidance.push_back(r.avoidance_s * 1e3);
-      integration.push_back(r.integration_s * 1e3);
-      total.push_back((r.neighbours_s + r.avoidance_s + r.integration_s) * 1e3);
+      const runtime::StepTimes& times = r.times;
+      neighbours.push_back(times.neighbours_s * 1e3);
+      avoidance.push_back(times.avoidance_s * 1e3);
+      integration.push_back(times.integration_s * 1e3);
+      total.push_back((times.neighbours_s + times.avoidance_s + times.integration_s) * 1e3);
     }
     run.collision_pair_steps += r.collisions.pairs;
     run.max_pairs = std::max(run.max_pairs, r.collisions.pairs);
@@ -119,19 +125,19 @@ AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crow
     run.wall_penetrations += r.collisions.wall_penetrations;
     run.infeasible += r.avoidance.infeasible;
     run.slowed += r.avoidance.slowed;
-    if (world.all_arrived() && run.arrival_time_s < 0) run.arrival_time_s = world.time_s();
-    bar.update(world.steps());
+    if (all_arrived() && run.arrival_time_s < 0) run.arrival_time_s = sim.time_s();
+    bar.update(sim.steps());
   }
   bar.finish();
-  run.steps = world.steps();
-  run.arrived = world.arrived();
-  run.all_arrived = world.all_arrived();
+  run.steps = sim.steps();
+  run.arrived = sim.counts().exited;
+  run.all_arrived = all_arrived();
   run.step_ms = median(total);
   run.neighbours_ms = median(neighbours);
   run.avoidance_ms = median(avoidance);
   run.integration_ms = median(integration);
   if (png) {
-    const double radius = world.agents().empty() ? 0.5 : world.agents().radius[0];
+    const double radius = sim.agents().empty() ? 0.5 : sim.agents().radius[0];
     picture.write(*png / (scenario_name + "-" + run.model + "-" + run.graph + "-" + std::to_string(threads) + "t.png"), radius);
   }
   return run;
@@ -167,11 +173,11 @@ nlohmann::json to_json(const AvoidRun& r) {
 int run_bench_avoid(const BenchOptions& o) {
   std::vector<std::string> scenarios = o.scenarios;
   if (scenarios.empty())
-    for (std::string_view s : crowd::open_scenario_names()) scenarios.emplace_back(s);
+    for (std::string_view s : scenario::open_scenario_names()) scenarios.emplace_back(s);
   std::vector<crowd::LocalModel> models;
   try {
     for (const std::string& m : o.local_models) models.push_back(crowd::parse_local_model(m));
-    for (const std::string& s : scenarios) crowd::make_open_scenario(s);  // fail before any long run
+    for (const std::string& s : scenarios) scenario::make_open_scenario(s);  // fail before any long run
   } catch (const std::invalid_argument& e) {
     throw UsageError{e.what()};
   }

@@ -10,7 +10,8 @@
 #include "throng/core/timer.hpp"
 #include "throng/scenario/scene_overrides.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/simulation.hpp"
+#include "throng/runtime/simulation.hpp"
+#include "throng/scenario/scene_runtime.hpp"
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -35,8 +36,8 @@ struct Mode {
 };
 
 // Frames per second drawing `count` frames through a sink (PNGs or none).
-double time_frames(render::CrowdRenderer& renderer, const std::vector<scenario::TrajectoryFrame>& frames,
-                   const std::vector<scenario::TrajectoryAgent>& table, int count, const std::filesystem::path& dir) {
+double time_frames(render::CrowdRenderer& renderer, const std::vector<output::TrajectoryFrame>& frames,
+                   const std::vector<output::TrajectoryAgent>& table, int count, const std::filesystem::path& dir) {
   render::FrameSinkOptions options;
   options.frames_dir = dir;
   render::FrameSink sink(options);
@@ -66,13 +67,15 @@ int run_bench_render(const BenchOptions& o) {
     if (o.cache_dir) world_options.cache_dir = *o.cache_dir;
     const std::unique_ptr<scenario::SceneWorld> world = scenario::prepare_world(scene, world_options);
     const std::optional<mesh::TriangleMesh> model = load_scene_model(scene);
-    scenario::Simulation sim(scene, *world, {.count_collisions = false});
-    std::vector<scenario::TrajectoryFrame> frames;
+    const std::unique_ptr<runtime::Simulation> simulation =
+        scenario::make_simulation(scene, *world, {.count_collisions = false});
+    runtime::Simulation& sim = *simulation;
+    std::vector<output::TrajectoryFrame> frames;
     for (int s = 0; s < kCapturedSteps && !sim.finished(); ++s) {
       sim.step();
       frames.push_back(sim.frame());
     }
-    const std::vector<scenario::TrajectoryAgent> table = sim.agent_table();
+    const std::vector<output::TrajectoryAgent> table = sim.agent_table();
     Aabb2 bounds = world->bounds;
     // The same view for every scene: from above, the whole scene (the stadium's file flies a camera path).
     scenario::RenderSpec spec = scene.render;

@@ -11,7 +11,8 @@
 #include "throng/scenario/scene.hpp"
 #include "throng/scenario/scene_overrides.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/simulation.hpp"
+#include "throng/runtime/simulation.hpp"
+#include "throng/scenario/scene_runtime.hpp"
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -45,7 +46,7 @@ double peak_rss_mib() {
 
 struct PhaseSamples {
   std::vector<double> total, spawning, planning, neighbours, local_model, integration;
-  void add(const scenario::StepTimes& t) {
+  void add(const runtime::StepTimes& t) {
     total.push_back(t.total());
     spawning.push_back(t.spawning_s);
     planning.push_back(t.planning_s);
@@ -65,12 +66,14 @@ nlohmann::json bench_scene(const std::filesystem::path& file, int threads, int s
   scenario::WorldOptions world_options;
   if (o.cache_dir) world_options.cache_dir = *o.cache_dir;
   const std::unique_ptr<scenario::SceneWorld> world = scenario::prepare_world(scene, world_options);
-  scenario::Simulation sim(scene, *world, {.count_collisions = false});
+  const std::unique_ptr<runtime::Simulation> simulation =
+      scenario::make_simulation(scene, *world, {.count_collisions = false});
+  runtime::Simulation& sim = *simulation;
   const double setup_s = setup.seconds();
   PhaseSamples samples;
   std::vector<double> agents;
   for (int s = 0; s < steps && !sim.finished(); ++s) {
-    const scenario::StepReport report = sim.step();
+    const runtime::StepReport report = sim.step();
     samples.add(report.times);
     agents.push_back(static_cast<double>(report.in_crowd));
   }

@@ -10,7 +10,7 @@
 #include "throng/core/timer.hpp"
 #include "throng/render/run_plots.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -47,7 +47,7 @@ int run_render(const RenderOptions& o) {
   if (!std::filesystem::is_directory(o.run_dir)) throw InputError(o.run_dir, "no such run directory");
   if (!std::filesystem::exists(trajectories))
     throw InputError(o.run_dir, "has no trajectories.bin (run the scene without --no-trajectories)");
-  const scenario::TrajectoryReader reader(trajectories);
+  const output::TrajectoryReader reader(trajectories);
   if (reader.frame_count() == 0) throw InputError(trajectories, "holds no frames");
 
   const scenario::SceneSpec scene = scenario::read_scene(scene_of_run(o.run_dir));

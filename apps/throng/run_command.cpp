@@ -10,11 +10,12 @@
 #include "throng/core/progress.hpp"
 #include "throng/core/timer.hpp"
 #include "throng/render/run_plots.hpp"
-#include "throng/scenario/run_output.hpp"
+#include "throng/output/run_recorder.hpp"
 #include "throng/scenario/scene.hpp"
 #include "throng/scenario/scene_overrides.hpp"
+#include "throng/scenario/scene_runtime.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/simulation.hpp"
+#include "throng/runtime/simulation.hpp"
 
 #include <tbb/global_control.h>
 
@@ -53,11 +54,12 @@ scenario::SceneOverrides overrides_of(const RunOptions& o) {
   return v;
 }
 
-void print_summary(const scenario::Simulation& sim, const std::filesystem::path& dir, double wall_s) {
-  const scenario::RunCounts& c = sim.counts();
-  const scenario::RunMetrics& m = sim.metrics();
+void print_summary(const runtime::Simulation& sim, const std::string& scene, const std::filesystem::path& dir,
+                   double wall_s) {
+  const runtime::RunCounts& c = sim.counts();
+  const runtime::RunMetrics& m = sim.metrics();
   std::printf("%s: %zu agents spawned, %zu exited, %zu stuck, %zu remaining after %llu steps (%.1f s simulated)\n",
-              sim.scene().name.c_str(), c.spawned, c.exited, c.stuck, c.remaining,
+              scene.c_str(), c.spawned, c.exited, c.stuck, c.remaining,
               static_cast<unsigned long long>(sim.steps()), sim.time_s());
   if (sim.evacuation_time_s() >= 0) std::printf("  evacuation time   %.1f s\n", sim.evacuation_time_s());
   std::printf("  collisions        %zu pair-steps, %zu wall penetrations\n", m.collisions, m.wall_penetrations);
@@ -84,10 +86,11 @@ int run_run(const RunOptions& o) {
   world_options.use_cache = !o.no_cache;
   world_options.status = [](const std::string& text) { log::info(text); };
   const std::unique_ptr<scenario::SceneWorld> world = scenario::prepare_world(scene, world_options);
-  scenario::Simulation sim(scene, *world);
+  const std::unique_ptr<runtime::Simulation> simulation = scenario::make_simulation(scene, *world);
+  runtime::Simulation& sim = *simulation;
   log::info("prepared " + std::to_string(sim.counts().to_spawn) + " agents in " + std::to_string(setup.seconds()) + " s");
 
-  scenario::RunOutputOptions out;
+  output::RunOutputOptions out;
   out.dir = dir;
   out.trajectories = scene.output.trajectories && !o.no_trajectories;
   out.csv = scene.output.csv || o.csv;
@@ -95,7 +98,9 @@ int run_run(const RunOptions& o) {
   out.time_series = scene.output.time_series;
   out.every = o.every ? *o.every : scene.output.every;
   if (out.every == 0) throw UsageError{"--every: must be at least 1"};
-  scenario::RunRecorder recorder(sim, out);
+  out.density = !o.no_plots;
+  output::RunRecorder recorder(sim, {scene.name, scene.file, world->navmesh_file}, out);
+  sim.add_observer(recorder);
 
   // --frames: the crowd drawn as it moves, every render-every-th recorded frame.
   std::optional<mesh::TriangleMesh> model;
@@ -111,7 +116,7 @@ int run_run(const RunOptions& o) {
         frames_dir, o.view, spec.fps.value_or(real_time_fps(scene.simulation.dt * static_cast<double>(render_steps)))));
     // What a top camera shows: the walkable area, as trajectories.bin records it.
     Aabb2 bounds = world->bounds;
-    for (const Polygon2& p : scenario::walkable_area(*world, sim.agents()).outer) bounds.add(p.bounds());
+    for (const Polygon2& p : output::walkable_area(*world, sim.agents()).outer) bounds.add(p.bounds());
     renderer = std::make_unique<render::CrowdRenderer>(crowd_scene(scene, *world, model ? &*model : nullptr, bounds),
                                                        spec);
     renderer->render(sim.frame(), sim.agent_table(), *sink);
@@ -129,8 +134,7 @@ int run_run(const RunOptions& o) {
   ProgressBar bar("run", by_agents ? sim.counts().to_spawn : step_total, by_agents ? "" : "steps");
   Stopwatch wall;
   while (!sim.finished()) {
-    const scenario::StepReport report = sim.step();
-    recorder.record(report);
+    const runtime::StepReport report = sim.step();
     if (renderer && sim.steps() % render_steps == 0) renderer->render(sim.frame(), sim.agent_table(), *sink);
     if (bar.active()) {
       const double seconds = wall.seconds();
@@ -146,7 +150,7 @@ int run_run(const RunOptions& o) {
   bar.finish();
   if (sink) sink->finish();
   const std::string summary = recorder.finish(wall_s);
-  if (!o.no_plots) render::write_run_plots(dir, dir, world->walls);
+  if (!o.no_plots) render::write_run_plots(recorder.series(), dir, world->walls);
   write_run_picture(sim, dir / "final.png");
   if (o.picture_box) {
     const Vec3 lo = parse_point("--picture-box", o.picture_box->substr(0, o.picture_box->find(';')));
@@ -159,7 +163,7 @@ int run_run(const RunOptions& o) {
   if (o.json)
     std::cout << summary;
   else if (log::level() != log::Level::error)
-    print_summary(sim, dir, wall_s);
+    print_summary(sim, scene.name, dir, wall_s);
   return exit_ok;
 }
 

@@ -7,9 +7,9 @@
 
 namespace throng::app {
 
-void write_run_picture(const scenario::Simulation& sim, const std::filesystem::path& path, int max_size,
+void write_run_picture(const runtime::Simulation& sim, const std::filesystem::path& path, int max_size,
                        const Aabb2* view) {
-  const scenario::SceneWorld& world = sim.world();
+  const runtime::World& world = sim.world();
   const crowd::AgentState& agents = sim.agents();
   Aabb2 box = world.bounds;
   for (std::size_t i = 0; i < agents.size(); ++i) box.add(Vec2(agents.px[i], agents.py[i]));
@@ -22,8 +22,8 @@ void write_run_picture(const scenario::Simulation& sim, const std::filesystem::p
       for (const std::uint32_t v : cell.vertices) loop.push_back(world.navmesh->cells.vertices[v]);
       canvas.fill_polygon(loop, {232, 236, 242, 255});
     }
-  for (const scenario::GoalSite& goal : world.goals)
-    canvas.fill_polygon(goal.area.vertices, goal.kind == scenario::GoalKind::exit ? render::Rgba{60, 190, 90, 255}
+  for (const runtime::GoalSite& goal : world.goals)
+    canvas.fill_polygon(goal.area.vertices, goal.kind == runtime::GoalKind::exit ? render::Rgba{60, 190, 90, 255}
                                                                                    : render::Rgba{240, 200, 60, 255});
   const double wall_px = std::max(1.0, 0.1 / canvas.metres_per_pixel());
   for (const Segment2& w : world.walls) canvas.line(w.a, w.b, wall_px, {40, 40, 40, 255});

@@ -1,5 +1,5 @@
 #pragma once
-#include "throng/scenario/simulation.hpp"
+#include "throng/runtime/simulation.hpp"
 
 #include <filesystem>
 
@@ -7,7 +7,7 @@ namespace throng::app {
 
 // Writes the plan view of the run's current state as a PNG.
 // `view`: the part to show (default: the whole scene).
-void write_run_picture(const scenario::Simulation& sim, const std::filesystem::path& path, int max_size = 1600,
+void write_run_picture(const runtime::Simulation& sim, const std::filesystem::path& path, int max_size = 1600,
                        const Aabb2* view = nullptr);
 
 }  // namespace throng::app

@@ -22,9 +22,7 @@ throng_add_library(crowd
   src/reactive.cpp
   src/avoidance.cpp
   src/clearance.cpp
-  src/open_scenarios.cpp
   src/collisions.cpp
-  src/open_world.cpp
   src/density_speed.cpp
   $<TARGET_OBJECTS:throng_crowd_cgal>)
 target_link_libraries(throng_crowd PUBLIC throng::core PRIVATE TBB::tbb)

@@ -16,6 +16,7 @@ set(THRONG_NAVMESH_SOURCES
   src/roadmap.cpp
   src/navmesh_file.cpp
   src/measure.cpp
+  src/cell_boundaries.cpp
   src/bake.cpp)
 throng_add_library(navmesh ${THRONG_NAVMESH_SOURCES})
 target_link_libraries(throng_navmesh PUBLIC throng::core throng::mesh PRIVATE embree TBB::tbb)

@@ -19,7 +19,7 @@ throng_add_library(render
   src/frame_check.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(throng_render
-  PUBLIC throng::core throng::mesh throng::navmesh throng::scenario
+  PUBLIC throng::core throng::mesh throng::navmesh throng::runtime throng::scenario throng::output
   PRIVATE PNG::PNG Freetype::Freetype OSMesa::OSMesa Threads::Threads nlohmann_json::nlohmann_json)
 # The font text is drawn with when $THRONG_FONT is not set (fonts-dejavu-core).
 target_compile_definitions(throng_render PRIVATE

@@ -8,5 +8,5 @@ throng_add_library(validation
   src/tests_fundamental_diagram.cpp
   src/validation.cpp)
 target_link_libraries(throng_validation
-  PUBLIC throng::core throng::crowd throng::scenario
+  PUBLIC throng::core throng::crowd throng::runtime throng::scenario throng::output
   PRIVATE throng::render nlohmann_json::nlohmann_json)

@@ -7,8 +7,6 @@
 #include "throng/crowd/agent_state.hpp"
 #include "throng/crowd/clearpath.hpp"
 #include "throng/crowd/neighbours.hpp"
-#include "throng/crowd/open_scenarios.hpp"
-#include "throng/crowd/open_world.hpp"
 #include "throng/crowd/walls.hpp"
 
 #include <gtest/gtest.h>
@@ -271,28 +269,6 @@ TEST(PClearPathCrowd, BatchedVelocitiesDoNotDependOnTheThreadCount) {
     solve_velocities(LocalModel::clearpath1, crowd.agents, crowd.lists, &crowd.walls, {}, two);
   }
   expect_same_vectors(one, two, "1 vs 2 threads");
-}
-
-// Dense-10K through OpenWorld for a few steps: the positions.
-std::vector<Vec2> dense_positions_after_steps(bool simd, std::size_t threads) {
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  OpenWorldOptions options;
-  options.avoidance.simd = simd;
-  options.count_collisions = false;
-  OpenWorld world(make_open_scenario("dense-10k"), options);
-  std::size_t solved = 0;
-  for (int s = 0; s < 4; ++s) solved += world.step().avoidance.solved;
-  EXPECT_GT(solved, 5000u);  // the search ran
-  std::vector<Vec2> positions;
-  for (std::size_t i = 0; i < world.agents().size(); ++i)
-    positions.emplace_back(world.agents().px[i], world.agents().py[i]);
-  return positions;
-}
-
-TEST(PClearPathCrowd, Dense10kStepsIdenticallyWithAndWithoutSimd) {
-  REQUIRE_AVX2();
-  expect_same_vectors(dense_positions_after_steps(true, 2), dense_positions_after_steps(false, 1),
-                      "positions, SIMD on two threads vs scalar on one");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "throng/render/frame_check.hpp"
 #include "throng/render/image.hpp"
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ TEST(Render, FramesOfAFinishedRunShowTheMovingCrowd) {
                               "--cache", cache_dir()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
-  const scenario::TrajectoryReader reader(run / "trajectories.bin");
+  const output::TrajectoryReader reader(run / "trajectories.bin");
   const std::size_t expected = (reader.frame_count() + 2) / 3;
   ASSERT_GE(expected, 3u);
   EXPECT_EQ(count_frames(frames), expected);

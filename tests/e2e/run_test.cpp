@@ -5,7 +5,7 @@
 #include "expect_error.hpp"
 #include "run_program.hpp"
 
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
@@ -21,8 +21,8 @@
 namespace throng::test {
 namespace {
 
-using scenario::AgentFate;
-using scenario::TrajectoryReader;
+using output::AgentFate;
+using output::TrajectoryReader;
 
 const std::string kSource = THRONG_SOURCE_DIR;
 const std::string kEvacuation = kSource + "/scenes/evacuation.toml";
@@ -163,25 +163,25 @@ TEST(Run, BuildingEvacuationWithFewAgents) {
   const std::uint32_t every = reader.header().every;
   EXPECT_EQ(every, 1u);
   EXPECT_EQ(reader.frame_count(), steps / every + 1);
-  const scenario::TrajectoryFrame first = reader.frame(0);
+  const output::TrajectoryFrame first = reader.frame(0);
   EXPECT_EQ(first.step, 0u);
   EXPECT_EQ(first.agents.size(), kAgents);
-  for (const scenario::TrajectorySample& a : first.agents) {  // inside the building's plan
+  for (const output::TrajectorySample& a : first.agents) {  // inside the building's plan
     EXPECT_GT(a.x, 0.f);
     EXPECT_LT(a.x, 60.f);
     EXPECT_GT(a.y, 0.f);
     EXPECT_LT(a.y, 40.f);
   }
-  const scenario::TrajectoryFrame final = reader.frame(reader.frame_count() - 1);
+  const output::TrajectoryFrame final = reader.frame(reader.frame_count() - 1);
   EXPECT_EQ(final.step, steps);
   EXPECT_TRUE(final.agents.empty()) << final.agents.size() << " agents left in the last frame";
 
-  const scenario::TrajectoryFooter& footer = reader.footer();
+  const output::TrajectoryFooter& footer = reader.footer();
   ASSERT_EQ(footer.agents.size(), kAgents);
   const std::vector<std::string>& names = footer.exit_names;
   EXPECT_EQ(names, (std::vector<std::string>{"main", "side"}));
   std::size_t by_main = 0, by_side = 0;
-  for (const scenario::TrajectoryAgent& a : footer.agents) {
+  for (const output::TrajectoryAgent& a : footer.agents) {
     EXPECT_EQ(a.fate, AgentFate::exited) << "agent " << a.id;
     ASSERT_GE(a.exit, 0) << "agent " << a.id;
     ASSERT_LT(static_cast<std::size_t>(a.exit), names.size()) << "agent " << a.id;
@@ -300,11 +300,11 @@ every = 5
 
   const TrajectoryReader reader(dir / "trajectories.bin");
   EXPECT_EQ(reader.frame_count(), steps / 5 + 1);
-  const scenario::TrajectoryFrame first = reader.frame(0);
+  const output::TrajectoryFrame first = reader.frame(0);
   ASSERT_EQ(first.agents.size(), 4u);
   // Every agent ends on the mirror side of where it started.
   ASSERT_EQ(reader.footer().agents.size(), 4u);
-  for (const scenario::TrajectoryAgent& a : reader.footer().agents) EXPECT_EQ(a.fate, AgentFate::exited) << a.id;
+  for (const output::TrajectoryAgent& a : reader.footer().agents) EXPECT_EQ(a.fate, AgentFate::exited) << a.id;
   std::map<std::uint32_t, float> start_x, last_x;
   for (const auto& a : first.agents) start_x[a.id] = a.x;
   ASSERT_EQ(start_x.size(), 4u);

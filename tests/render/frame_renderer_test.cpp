@@ -169,8 +169,8 @@ scenario::SceneWorld open_world() {
   return world;
 }
 
-scenario::TrajectoryFrame frame_of(std::vector<std::pair<float, float>> positions, double speed) {
-  scenario::TrajectoryFrame f;
+output::TrajectoryFrame frame_of(std::vector<std::pair<float, float>> positions, double speed) {
+  output::TrajectoryFrame f;
   f.step = 10;
   f.time_s = 1.0;
   for (std::uint32_t i = 0; i < positions.size(); ++i)
@@ -189,8 +189,8 @@ TEST(CrowdRenderer, FinishedFrameHasAgentsLegendAndExit) {
   spec.width = 480;
   spec.height = 270;
   CrowdRenderer renderer(scene, spec);
-  const scenario::TrajectoryFrame frame = frame_of({{6, 5}, {10, 5}, {14, 5}}, 1.0);
-  std::vector<scenario::TrajectoryAgent> table(3);
+  const output::TrajectoryFrame frame = frame_of({{6, 5}, {10, 5}, {14, 5}}, 1.0);
+  std::vector<output::TrajectoryAgent> table(3);
   for (std::uint32_t i = 0; i < 3; ++i) table[i].id = i;
   const Image image = renderer.render_image(frame, table);
   ASSERT_EQ(image.width, 480);
@@ -208,15 +208,15 @@ TEST(CrowdRenderer, FinishedFrameHasAgentsLegendAndExit) {
 }
 
 TEST(CrowdRenderer, ColourModes) {
-  std::vector<scenario::TrajectoryAgent> table(4);
+  std::vector<output::TrajectoryAgent> table(4);
   for (std::uint32_t i = 0; i < 4; ++i) {
     table[i].id = i;
     table[i].group = i % 2;
   }
-  table[3].fate = scenario::AgentFate::stuck;
+  table[3].fate = output::AgentFate::stuck;
   table[3].end_step = 5;
   table[2].exit = 1;
-  scenario::TrajectoryFrame f = frame_of({{0, 0}, {0.5f, 0}, {0, 0.5f}, {10, 10}}, 0.0);
+  output::TrajectoryFrame f = frame_of({{0, 0}, {0.5f, 0}, {0, 0.5f}, {10, 10}}, 0.0);
   f.agents[0].vx = 2.0f;  // top of the speed scale
   const auto speed = agent_colours(scenario::ColourMode::speed, f, table);
   EXPECT_EQ(speed[0], viridis(1.0));

@@ -2,7 +2,7 @@
 #include "throng/render/chart.hpp"
 #include "throng/render/colormap.hpp"
 #include "throng/render/run_plots.hpp"
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace throng::render {
 namespace {
 
 namespace fs = std::filesystem;
-using scenario::TrajectoryFrame;
+using output::TrajectoryFrame;
 
 // A run directory written by hand in the formats of run_output.cpp.
 class RunPlots : public ::testing::Test {
@@ -36,11 +36,11 @@ class RunPlots : public ::testing::Test {
   // A 20 × 10 m floor. Frame 0: 20 agents at (5, 5); frame 1: the same 20 at
   // (10, 5). Both frames: 10 more agents at (15, 5).
   void write_trajectories() const {
-    scenario::TrajectoryHeader header;
+    output::TrajectoryHeader header;
     header.scene = "tiny";
     header.bounds.add(Vec2(0, 0));
     header.bounds.add(Vec2(20, 10));
-    scenario::TrajectoryWriter writer(run() / "trajectories.bin", header);
+    output::TrajectoryWriter writer(run() / "trajectories.bin", header);
     for (int f = 0; f < 2; ++f) {
       TrajectoryFrame frame;
       frame.frame = frame.step = static_cast<std::uint64_t>(f);
@@ -51,8 +51,8 @@ class RunPlots : public ::testing::Test {
       }
       writer.write(frame);
     }
-    scenario::TrajectoryFooter footer;
-    for (std::uint32_t id = 0; id < 30; ++id) footer.agents.push_back({id, 0, 0.25f, 1.34f, 0, 1, 0, scenario::AgentFate::exited});
+    output::TrajectoryFooter footer;
+    for (std::uint32_t id = 0; id < 30; ++id) footer.agents.push_back({id, 0, 0.25f, 1.34f, 0, 1, 0, output::AgentFate::exited});
     footer.exit_names = {"north"};
     writer.finish(footer);
   }

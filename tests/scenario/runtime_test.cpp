@@ -2,10 +2,11 @@
 // bake cache key, the walkable area, and a small simulation's bookkeeping.
 #include "throng/core/rng.hpp"
 #include "throng/core/predicates.hpp"
-#include "throng/scenario/run_output.hpp"
+#include "throng/output/run_recorder.hpp"
 #include "throng/scenario/scene.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/simulation.hpp"
+#include "throng/runtime/simulation.hpp"
+#include "throng/scenario/scene_runtime.hpp"
 
 #include <gtest/gtest.h>
 
@@ -86,7 +87,7 @@ TEST(WalkableArea, LoopsOfTheBuildingCoverItsCells) {
   options.cache_dir = dir / "cache";
   const auto world = prepare_world(scene, options);
   ASSERT_FALSE(world->open());
-  const WalkableArea area = walkable_area(*world, crowd::AgentState{});
+  const output::WalkableArea area = output::walkable_area(*world, crowd::AgentState{});
   ASSERT_FALSE(area.outer.empty());
   double total = 0;
   for (std::size_t k = 0; k < area.outer.size(); ++k) {
@@ -131,15 +132,16 @@ rule = { kind = "antipode" }
 )");
   const SceneSpec scene = read_scene(file);
   const auto world = prepare_world(scene);
-  Simulation sim(scene, *world);
+  const std::unique_ptr<runtime::Simulation> simulation = make_simulation(scene, *world);
+  runtime::Simulation& sim = *simulation;
   ASSERT_EQ(sim.counts().to_spawn, 30u);
   std::size_t collisions = 0;
   while (!sim.finished()) {
-    const StepReport r = sim.step();
+    const runtime::StepReport r = sim.step();
     collisions += r.collisions.pairs;
-    const RunCounts& c = sim.counts();
+    const runtime::RunCounts& c = sim.counts();
     ASSERT_EQ(c.spawned, c.exited + c.stuck + c.remaining) << "step " << r.step;
-    const TrajectoryFrame f = sim.frame();
+    const runtime::TrajectoryFrame f = sim.frame();
     ASSERT_EQ(f.agents.size(), r.in_crowd);
     for (std::size_t k = 1; k < f.agents.size(); ++k) ASSERT_LT(f.agents[k - 1].id, f.agents[k].id);
   }
@@ -147,11 +149,11 @@ rule = { kind = "antipode" }
   EXPECT_EQ(collisions, 0u);
   EXPECT_GT(sim.evacuation_time_s(), 0);
   EXPECT_EQ(sim.finished_at_points(), 30u);
-  const std::vector<TrajectoryAgent> table = sim.agent_table();
+  const std::vector<runtime::TrajectoryAgent> table = sim.agent_table();
   ASSERT_EQ(table.size(), 30u);
   for (std::size_t id = 0; id < table.size(); ++id) {
     EXPECT_EQ(table[id].id, id);
-    EXPECT_EQ(table[id].fate, AgentFate::exited);
+    EXPECT_EQ(table[id].fate, runtime::AgentFate::exited);
     EXPECT_LE(table[id].end_step, sim.steps());
   }
   EXPECT_TRUE(sim.stuck_agents().empty());

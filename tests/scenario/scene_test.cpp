@@ -4,7 +4,7 @@
 #include "throng/scenario/scene.hpp"
 #include "throng/core/error.hpp"
 #include "throng/core/rng.hpp"
-#include "throng/crowd/open_scenarios.hpp"
+#include "throng/scenario/open_scenarios.hpp"
 #include "throng/scenario/scene_overrides.hpp"
 #include "throng/scenario/seats_file.hpp"
 
@@ -715,7 +715,7 @@ TEST_F(SceneFile, GridAndSeatCountsCannotScalePastTheirPlaces) {
 
 // The scene file's layout and rules give the same agents and goals as the
 // generator in libs/crowd (positions to rounding).
-void expect_same_scenario(const SceneSpec& scene, const crowd::OpenScenario& expected) {
+void expect_same_scenario(const SceneSpec& scene, const OpenScenario& expected) {
   std::vector<Vec2> positions;
   std::vector<std::vector<Vec2>> goals;
   for (const SpawnerSpec& s : scene.spawners) {
@@ -725,7 +725,7 @@ void expect_same_scenario(const SceneSpec& scene, const crowd::OpenScenario& exp
     ASSERT_EQ(starts.size(), s.count);
     ASSERT_TRUE(s.goal.rule);
     const ProfileSpec& profile = *scene.find_profile(s.profiles.at(0).profile);
-    const crowd::AgentParams agent = crowd::open_agent(Vec2::Zero(), profile.preferred_speed.mean);
+    const crowd::AgentParams agent = open_agent(Vec2::Zero(), profile.preferred_speed.mean);
     EXPECT_EQ(profile.radius, constant(agent.radius));
     EXPECT_EQ(profile.max_speed, constant(agent.max_speed));
     EXPECT_EQ(profile.max_acceleration, agent.max_acceleration);
@@ -758,7 +758,7 @@ circle = { centre = [0, 0], radius = 200 }
 count = 1000
 rule = { kind = "antipode", centre = [0, 0] }
 )"));
-  expect_same_scenario(s, crowd::make_open_scenario("circle-1k"));
+  expect_same_scenario(s, make_open_scenario("circle-1k"));
 }
 
 TEST_F(SceneFile, FourStreamsAndDenseAsSceneFiles) {
@@ -768,14 +768,14 @@ TEST_F(SceneFile, FourStreamsAndDenseAsSceneFiles) {
   for (const char* centre : {"[60, 60]", "[-60, 60]", "[-60, -60]", "[60, -60]"})
     streams += std::string("[[spawner]]\nprofile = \"b\"\ngrid = { centre = ") + centre +
                ", columns = 25, rows = 20, spacing = 1.5 }\nrule = { kind = \"antipode\" }\n";
-  expect_same_scenario(read_scene(write("four-streams.toml", streams)), crowd::make_open_scenario("four-streams"));
+  expect_same_scenario(read_scene(write("four-streams.toml", streams)), make_open_scenario("four-streams"));
 
   const std::string dense =
       "[[profile]]\nname = \"b\"\nradius = 0.5\npreferred_speed = 1.5\nmax_speed = 1.5\n"
       "max_acceleration = 30\n[[spawner]]\nprofile = \"b\"\n"
       "grid = { centre = [0, 0], columns = 100, rows = 100, spacing = 1.2 }\n"
       "rule = { kind = \"antipode\" }\n";
-  expect_same_scenario(read_scene(write("dense-10k.toml", dense)), crowd::make_open_scenario("dense-10k"));
+  expect_same_scenario(read_scene(write("dense-10k.toml", dense)), make_open_scenario("dense-10k"));
 }
 
 TEST_F(SceneFile, BackAndForthAsASceneFile) {
@@ -799,7 +799,7 @@ grid = { centre = [20, 0.6], columns = 1, rows = 40, spacing = 1.2 }
 rule = { kind = "mirror", axis = "x", legs = 4 }
 )";
   expect_same_scenario(read_scene(write("back-and-forth-80.toml", text)),
-                       crowd::make_open_scenario("back-and-forth-80"));
+                       make_open_scenario("back-and-forth-80"));
 }
 
 // ------------------------------------------------------ the documented scenes
@@ -837,7 +837,7 @@ TEST_F(SceneFile, DocumentedExamplesRead) {
       EXPECT_EQ(s.goals.size(), 2u);
     } else {
       EXPECT_EQ(file, "circle-1k.toml");
-      expect_same_scenario(s, crowd::make_open_scenario("circle-1k"));
+      expect_same_scenario(s, make_open_scenario("circle-1k"));
     }
   }
 }

@@ -17,13 +17,13 @@ namespace throng::render {
 namespace {
 
 using scenario::ColourMode;
-using scenario::TrajectoryAgent;
-using scenario::TrajectoryFrame;
+using output::TrajectoryAgent;
+using output::TrajectoryFrame;
 
 constexpr std::size_t max_trails = 200;       // agents whose walked path is drawn
 constexpr std::size_t max_trail_points = 600;  // the most recent points kept per trail
 
-double speed_of(const scenario::TrajectorySample& s) { return std::hypot(s.vx, s.vy); }
+double speed_of(const output::TrajectorySample& s) { return std::hypot(s.vx, s.vy); }
 
 const TrajectoryAgent* find_agent(std::span<const TrajectoryAgent> table, std::uint32_t id) {
   if (id < table.size() && table[id].id == id) return &table[id];
@@ -117,7 +117,7 @@ std::vector<Rgba> agent_colours(ColourMode mode, const TrajectoryFrame& frame, s
                                                : Rgba{150, 150, 150, 255};
         break;
       case ColourMode::stuck:
-        if (agent && agent->fate == scenario::AgentFate::stuck && frame.step >= agent->end_step)
+        if (agent && agent->fate == output::AgentFate::stuck && frame.step >= agent->end_step)
           colours[i] = stuck_colour;
         else
           colours[i] = speed_of(s) < 0.1 ? standing_colour : moving_colour;
@@ -173,7 +173,7 @@ void CrowdRenderer::update_camera(const TrajectoryFrame& frame) {
       break;
     case scenario::CameraKind::follow: {
       const auto it = std::lower_bound(frame.agents.begin(), frame.agents.end(), c.agent,
-                                       [](const scenario::TrajectorySample& s, std::uint32_t id) { return s.id < id; });
+                                       [](const output::TrajectorySample& s, std::uint32_t id) { return s.id < id; });
       if (it != frame.agents.end() && it->id == c.agent) {
         const Vec2 v(it->vx, it->vy);
         // Turn with the agent, but not with every sidestep.

@@ -2,12 +2,13 @@
 
 #include "throng/core/error.hpp"
 #include "throng/render/chart.hpp"
-#include "throng/scenario/peak_density.hpp"
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/runtime/peak_density.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -22,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kCellM = 0.5;                  // [m] side of a density cell
-constexpr double kCountRadiusM = scenario::PeakDensityGrid::count_radius_m;
-constexpr double kHighDensity = scenario::PeakDensityGrid::high_density;
+constexpr double kCountRadiusM = runtime::PeakDensityGrid::count_radius_m;
+constexpr double kHighDensity = runtime::PeakDensityGrid::high_density;
 constexpr std::uint64_t kMaxDensityFrames = 2000;  // more frames than this are sampled every k-th
 constexpr std::size_t kMaxCells = 16'000'000;   // the cell side doubles until the grid fits
 constexpr double kFlowWindowS = 5.0;            // [s] centred moving average of the exit flow
@@ -129,31 +130,26 @@ std::string titled(std::string_view what, const std::string& scene) {
 // cell keeps its peak over the frames. The disc is not clipped to the
 // walkable area, so next to a wall the figure errs low, never high. Cells no
 // agent ever came near have no data.
-// The peak density grid over the walkable area, from every (or every k-th) frame.
-struct DensityRun {
-  scenario::PeakDensityGrid grid;
-  std::uint64_t frames_total = 0, stride = 1;
-};
-
-Aabb2 agent_bounds(const scenario::TrajectoryReader& reader, std::uint64_t stride) {
+Aabb2 agent_bounds(const output::TrajectoryReader& reader, std::uint64_t stride) {
   Aabb2 box;
   for (std::uint64_t f = 0; f < reader.frame_count(); f += stride)
-    for (const scenario::TrajectorySample& s : reader.frame(f).agents) box.add(Vec2(s.x, s.y));
+    for (const output::TrajectorySample& s : reader.frame(f).agents) box.add(Vec2(s.x, s.y));
   return box;
 }
 
-DensityRun peak_density_grid(const scenario::TrajectoryReader& reader) {
-  DensityRun d;
-  d.frames_total = reader.frame_count();
-  d.stride = std::max<std::uint64_t>(1, (d.frames_total + kMaxDensityFrames - 1) / kMaxDensityFrames);
+// The peak density grid over the walkable area, from every (or every k-th) frame.
+void read_peak_density(const output::TrajectoryReader& reader, output::RunSeries& series) {
+  const std::uint64_t frames = reader.frame_count();
+  series.density_frames = frames;
+  series.density_stride = std::max<std::uint64_t>(1, (frames + kMaxDensityFrames - 1) / kMaxDensityFrames);
   Aabb2 box = reader.header().bounds;
-  if (box.empty()) box = agent_bounds(reader, d.stride);
-  d.grid = scenario::PeakDensityGrid(box, kCellM, kMaxCells);
-  for (std::uint64_t f = 0; f < d.frames_total; f += d.stride) {
-    for (const scenario::TrajectorySample& s : reader.frame(f).agents) d.grid.count(s.x, s.y);
-    d.grid.end_frame();
+  if (box.empty()) box = agent_bounds(reader, series.density_stride);
+  series.density = runtime::PeakDensityGrid(box, kCellM, kMaxCells);
+  for (std::uint64_t f = 0; f < frames; f += series.density_stride) {
+    for (const output::TrajectorySample& s : reader.frame(f).agents) series.density.count(s.x, s.y);
+    series.density.end_frame();
   }
-  return d;
+  if (series.scene.empty()) series.scene = reader.header().scene;
 }
 
 std::string ordinal(std::uint64_t n) {
@@ -162,25 +158,25 @@ std::string ordinal(std::uint64_t n) {
   return std::to_string(n) + suffix;
 }
 
-void write_density_map(const scenario::TrajectoryReader& reader, const RunSummary& summary, const fs::path& out,
-                       std::span<const Segment2> walls, RunPlotFiles& files) {
-  const DensityRun d = peak_density_grid(reader);
-  const scenario::PeakDensityGrid& g = d.grid;
+void write_density_map(const output::RunSeries& series, const fs::path& out, std::span<const Segment2> walls,
+                       RunPlotFiles& files) {
+  const runtime::PeakDensityGrid& g = series.density;
   HeatMap map;
   map.world = g.box();
   map.columns = g.columns(), map.rows = g.rows();
   map.values.resize(g.peak_counts().size());
   for (std::size_t i = 0; i < g.peak_counts().size(); ++i)
-    map.values[i] = g.peak_counts()[i] > 0 ? scenario::PeakDensityGrid::density_of(g.peak_counts()[i]) : std::nan("");
+    map.values[i] = g.peak_counts()[i] > 0 ? runtime::PeakDensityGrid::density_of(g.peak_counts()[i]) : std::nan("");
   const double above = g.area_above_m2(kHighDensity), peak = g.peak_per_m2();
   files.area_above_4_m2 = above;
   files.peak_density_per_m2 = peak;
 
-  map.title = titled("Peak density", summary.scene.empty() ? reader.header().scene : summary.scene);
+  map.title = titled("Peak density", series.scene);
   map.subtitle = "area above 4 /m²: " + fixed(above, 1) + " m²   ·   peak " + fixed(peak, 1) + " /m²   ·   agents within " +
                  fixed(kCountRadiusM, 0) + " m of each " + fixed(g.cell_m(), 1) + " m cell / π m²";
-  if (d.stride > 1)
-    map.subtitle += "   ·   every " + ordinal(d.stride) + " of " + std::to_string(d.frames_total) + " frames";
+  if (series.density_stride > 1)
+    map.subtitle += "   ·   every " + ordinal(series.density_stride) + " of " + std::to_string(series.density_frames) +
+                    " frames";
   map.colour_bar_title = "peak density [1/m²]";
   map.min = 0;
   map.max = std::max(kHighDensity + 1, std::ceil(peak));
@@ -193,13 +189,11 @@ void write_density_map(const scenario::TrajectoryReader& reader, const RunSummar
 
 // ---- evacuation curve --------------------------------------------------------
 
-void write_evacuation_curve(const fs::path& csv, const RunSummary& summary, const fs::path& out, RunPlotFiles& files) {
-  const CsvTable table = read_csv(csv);
-  const std::size_t t = 0, spawned = table.column("spawned", csv), exited = table.column("exited", csv),
-                    stuck = table.column("stuck", csv), remaining = table.column("remaining", csv);
+void write_evacuation_curve(const output::RunSeries& series, const fs::path& out, RunPlotFiles& files) {
+  enum { kTime, kSpawned, kExited, kStuck, kRemaining };
   XyChart chart;
   chart.frame = kFrame;
-  chart.title = titled("Evacuation", summary.scene);
+  chart.title = titled("Evacuation", series.scene);
   chart.x.title = "time [s]";
   chart.y.title = "agents";
   chart.x.min = 0, chart.y.min = 0;
@@ -208,35 +202,34 @@ void write_evacuation_curve(const fs::path& csv, const RunSummary& summary, cons
   Series out_series{"exited", {}, SeriesStyle::line, chart_palette(2), 2.5, false};
   Series stuck_series{"stuck", {}, SeriesStyle::line, chart_palette(5), 2.0, false};
   double stuck_max = 0;
-  for (const std::vector<double>& row : table.rows) {
-    rem.points.emplace_back(row[t], row[remaining]);
-    out_series.points.emplace_back(row[t], row[exited]);
-    stuck_series.points.emplace_back(row[t], row[stuck]);
-    stuck_max = std::max(stuck_max, row[stuck]);
+  for (const auto& row : series.over_time) {
+    rem.points.emplace_back(row[kTime], row[kRemaining]);
+    out_series.points.emplace_back(row[kTime], row[kExited]);
+    stuck_series.points.emplace_back(row[kTime], row[kStuck]);
+    stuck_max = std::max(stuck_max, row[kStuck]);
   }
   chart.series = {rem, out_series};
   if (stuck_max > 0) chart.series.push_back(stuck_series);
-  if (!table.rows.empty()) {
-    const std::vector<double>& last = table.rows.back();
-    chart.subtitle = fixed(last[spawned], 0) + " spawned, " + fixed(last[exited], 0) + " exited, " +
-                     fixed(last[remaining], 0) + " remaining after " + fixed(last[t], 1) + " s";
+  if (!series.over_time.empty()) {
+    const auto& last = series.over_time.back();
+    chart.subtitle = fixed(last[kSpawned], 0) + " spawned, " + fixed(last[kExited], 0) + " exited, " +
+                     fixed(last[kRemaining], 0) + " remaining after " + fixed(last[kTime], 1) + " s";
   }
-  if (summary.evacuation_time_s)
-    chart.lines.push_back({Orientation::vertical, *summary.evacuation_time_s,
-                           "all out at " + fixed(*summary.evacuation_time_s, 1) + " s", {90, 90, 90, 255}});
+  if (series.evacuation_time_s)
+    chart.lines.push_back({Orientation::vertical, *series.evacuation_time_s,
+                           "all out at " + fixed(*series.evacuation_time_s, 1) + " s", {90, 90, 90, 255}});
   write_png(draw_xy_chart(chart), out);
   files.written.push_back(out);
 }
 
 // ---- exit flow ----------------------------------------------------------------
 
-// Row i of exit_flow.csv is the mean flow over (t[i-1], t[i]]. The smoothed
+// Row i of the exit flow is the mean flow over (t[i-1], t[i]]. The smoothed
 // flow at t is the persons counted in [t - w/2, t + w/2] (each interval
 // contributing in proportion to its overlap) over the part of that window
 // the run covers.
-std::vector<Vec2> smoothed_flow(const CsvTable& table, std::size_t column) {
+std::vector<Vec2> smoothed_flow(const std::vector<std::vector<double>>& rows, std::size_t column) {
   std::vector<Vec2> points;
-  const auto& rows = table.rows;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double t = rows[i][0];
     const double lo = std::max(rows.front()[0], t - kFlowWindowS / 2), hi = std::min(rows.back()[0], t + kFlowWindowS / 2);
@@ -250,23 +243,56 @@ std::vector<Vec2> smoothed_flow(const CsvTable& table, std::size_t column) {
   return points;
 }
 
-void write_exit_flow(const fs::path& csv, const RunSummary& summary, const fs::path& out, RunPlotFiles& files) {
-  const CsvTable table = read_csv(csv);
+void write_exit_flow(const output::RunSeries& series, const fs::path& out, RunPlotFiles& files) {
   XyChart chart;
   chart.frame = kFrame;
-  chart.title = titled("Flow through each exit", summary.scene);
+  chart.title = titled("Flow through each exit", series.scene);
   chart.subtitle = "centred moving average over " + fixed(kFlowWindowS, 0) + " s";
   chart.x.title = "time [s]";
   chart.y.title = "flow [persons/s]";
   chart.x.min = 0, chart.y.min = 0;
-  for (std::size_t c = 1; c < table.columns.size(); ++c)
-    chart.series.push_back({table.columns[c], smoothed_flow(table, c), SeriesStyle::line, std::nullopt, 2.0, false});
+  for (std::size_t c = 0; c < series.exit_names.size(); ++c)
+    chart.series.push_back(
+        {series.exit_names[c], smoothed_flow(series.exit_flow, c + 1), SeriesStyle::line, std::nullopt, 2.0, false});
   if (chart.series.empty()) chart.subtitle = "the scene has no exits";
   write_png(draw_xy_chart(chart), out);
   files.written.push_back(out);
 }
 
+void make_output_directory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw InputError(dir, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
+}
+
+void read_over_time(const fs::path& csv, output::RunSeries& series) {
+  const CsvTable table = read_csv(csv);
+  const std::array<std::size_t, 5> columns{0, table.column("spawned", csv), table.column("exited", csv),
+                                           table.column("stuck", csv), table.column("remaining", csv)};
+  for (const std::vector<double>& row : table.rows) {
+    std::array<double, 5> values{};
+    for (std::size_t k = 0; k < columns.size(); ++k) values[k] = row[columns[k]];
+    series.over_time.push_back(values);
+  }
+}
+
+void read_exit_flow(const fs::path& csv, output::RunSeries& series) {
+  CsvTable table = read_csv(csv);
+  series.exit_names.assign(table.columns.begin() + 1, table.columns.end());
+  series.exit_flow = std::move(table.rows);
+}
+
 }  // namespace
+
+RunPlotFiles write_run_plots(const output::RunSeries& series, const fs::path& out_dir, std::span<const Segment2> walls) {
+  make_output_directory(out_dir);
+  RunPlotFiles files;
+  if (series.density_frames > 0) write_density_map(series, out_dir / "density_map.png", walls, files);
+  if (!series.over_time.empty()) write_evacuation_curve(series, out_dir / "evacuation_curve.png", files);
+  if (!series.exit_flow.empty() || !series.exit_names.empty()) write_exit_flow(series, out_dir / "exit_flow.png", files);
+  return files;
+}
 
 RunPlotFiles write_run_plots(const fs::path& run_dir, const fs::path& out_dir, std::span<const Segment2> walls) {
   const fs::path trajectories = run_dir / "trajectories.bin", over_time = run_dir / "agents_over_time.csv",
@@ -277,18 +303,20 @@ RunPlotFiles write_run_plots(const fs::path& run_dir, const fs::path& out_dir, s
   };
   if (!present(trajectories) && !present(over_time) && !present(exit_flow))
     throw InputError(run_dir, "nothing to plot: no trajectories.bin, agents_over_time.csv or exit_flow.csv");
-  const RunSummary summary = present(summary_file) ? read_summary(summary_file) : RunSummary{};
-
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec || !fs::is_directory(out_dir))
-    throw InputError(out_dir, "cannot create the output directory" + (ec ? ": " + ec.message() : std::string()));
-
+  output::RunSeries series;
+  if (present(summary_file)) {
+    const RunSummary summary = read_summary(summary_file);
+    series.scene = summary.scene;
+    series.evacuation_time_s = summary.evacuation_time_s;
+  }
+  if (present(over_time)) read_over_time(over_time, series);
+  if (present(exit_flow)) read_exit_flow(exit_flow, series);
+  if (present(trajectories)) read_peak_density(output::TrajectoryReader(trajectories), series);
+  make_output_directory(out_dir);
   RunPlotFiles files;
-  if (present(trajectories))
-    write_density_map(scenario::TrajectoryReader(trajectories), summary, out_dir / "density_map.png", walls, files);
-  if (present(over_time)) write_evacuation_curve(over_time, summary, out_dir / "evacuation_curve.png", files);
-  if (present(exit_flow)) write_exit_flow(exit_flow, summary, out_dir / "exit_flow.png", files);
+  if (present(trajectories)) write_density_map(series, out_dir / "density_map.png", walls, files);
+  if (present(over_time)) write_evacuation_curve(series, out_dir / "evacuation_curve.png", files);
+  if (present(exit_flow)) write_exit_flow(series, out_dir / "exit_flow.png", files);
   return files;
 }
 

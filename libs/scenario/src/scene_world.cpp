@@ -121,45 +121,6 @@ bool place_target(const planning::CellLocator& locator, double z, GoalSite& site
   return std::isfinite(best);
 }
 
-// Every wall edge once (each belongs to the one cell it bounds), and per cell
-// the walls of the cell and of its portal neighbours.
-void collect_walls(const navmesh::CellMesh& mesh, SceneWorld& world) {
-  std::vector<std::vector<std::uint32_t>> own(mesh.cells.size());
-  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
-    const navmesh::ConvexCell& cell = mesh.cells[c];
-    for (std::size_t e = 0; e < cell.vertices.size(); ++e) {
-      if (cell.edge_portal[e] != navmesh::CellMesh::no_portal) continue;
-      own[c].push_back(static_cast<std::uint32_t>(world.walls.size()));
-      world.walls.push_back(
-          {mesh.vertices[cell.vertices[e]], mesh.vertices[cell.vertices[(e + 1) % cell.vertices.size()]]});
-    }
-  }
-  world.cell_corners_begin.assign(1, 0);
-  for (const navmesh::ConvexCell& cell : mesh.cells) {
-    const std::size_t n = cell.vertices.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const bool wall_before = cell.edge_portal[(k + n - 1) % n] == navmesh::CellMesh::no_portal;
-      const bool wall_after = cell.edge_portal[k] == navmesh::CellMesh::no_portal;
-      if (wall_before != wall_after) world.cell_corners.push_back(mesh.vertices[cell.vertices[k]]);
-    }
-    world.cell_corners_begin.push_back(static_cast<std::uint32_t>(world.cell_corners.size()));
-  }
-  world.cell_walls_begin.assign(1, 0);
-  std::vector<std::uint32_t> list;
-  for (std::size_t c = 0; c < mesh.cells.size(); ++c) {
-    list = own[c];
-    for (const std::int32_t portal : mesh.cells[c].edge_portal) {
-      if (portal == navmesh::CellMesh::no_portal) continue;
-      for (const std::uint32_t other : mesh.portals[static_cast<std::size_t>(portal)].cells)
-        if (other != c) list.insert(list.end(), own[other].begin(), own[other].end());
-    }
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    world.cell_walls.insert(world.cell_walls.end(), list.begin(), list.end());
-    world.cell_walls_begin.push_back(static_cast<std::uint32_t>(world.cell_walls.size()));
-  }
-}
-
 std::string kind_key(const GoalRegion& region) {
   if (std::holds_alternative<BoxRegion>(region)) return "goal.box";
   if (std::holds_alternative<Polygon2>(region)) return "goal.polygon";
@@ -216,17 +177,6 @@ Polygon2 convex_hull(std::vector<Vec2> points) {
   return {hull};
 }
 
-bool in_area(const Polygon2& polygon, const Vec2& p) {
-  return locate_in_polygon(polygon, p) != PolygonSide::outside;
-}
-
-double distance_to_area(const Polygon2& polygon, const Vec2& p) {
-  if (in_area(polygon, p)) return 0;
-  double best = INFINITY;
-  for (std::size_t i = 0; i < polygon.size(); ++i) best = std::min(best, polygon.edge(i).distance(p));
-  return best;
-}
-
 Polygon2 box_polygon(const BoxRegion& box) {
   return {{box.min, Vec2(box.max.x(), box.min.y()), box.max, Vec2(box.min.x(), box.max.y())}};
 }
@@ -240,7 +190,7 @@ std::unique_ptr<SceneWorld> prepare_world(const SceneSpec& scene, const WorldOpt
       world->bounds.add(w.b);
     }
     for (const GoalSpec& g : scene.goals) {
-      GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell};
+      GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell, g.reconsider_when_congested};
       if (const auto* box = std::get_if<BoxRegion>(&g.region)) site.area = box_polygon(*box);
       if (const auto* polygon = std::get_if<Polygon2>(&g.region)) site.area = *polygon;
       site.target = centroid(site.area);
@@ -261,18 +211,14 @@ std::unique_ptr<SceneWorld> prepare_world(const SceneSpec& scene, const WorldOpt
     if (needs_objects || !options.use_cache || !std::filesystem::exists(dir / bake_cache_name(scene.source.path, scene.bake)))
       load();
   }
-  world->navmesh = bake_or_load(scene, options, world->navmesh_file, world->baked_now, model.get());
+  std::unique_ptr<navmesh::NavMesh> nav = bake_or_load(scene, options, world->navmesh_file, world->baked_now, model.get());
   if (!model && scene.source.kind == SourceKind::model && world->baked_now) load();  // cache entry was unreadable
-  const navmesh::NavMesh& nav = *world->navmesh;
-  if (nav.cells.level_heights.size() != 1)
-    throw InputError(scene.file, "the navmesh has " + std::to_string(nav.cells.level_heights.size()) +
+  if (nav->cells.level_heights.size() != 1)
+    throw InputError(scene.file, "the navmesh has " + std::to_string(nav->cells.level_heights.size()) +
                                      " levels: the runtime simulates scenes with one level");
-  world->floor_z = nav.cells.level_heights[0];
-  world->locator = std::make_unique<planning::CellLocator>(nav);
-  collect_walls(nav.cells, *world);
-  for (const Vec2& v : nav.cells.vertices) world->bounds.add(v);
+  runtime::attach_navmesh(*world, std::move(nav));
   for (const GoalSpec& g : scene.goals) {
-    GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell};
+    GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell, g.reconsider_when_congested};
     if (const auto* box = std::get_if<BoxRegion>(&g.region)) site.area = box_polygon(*box);
     if (const auto* polygon = std::get_if<Polygon2>(&g.region)) site.area = *polygon;
     if (const auto* object = std::get_if<ModelObject>(&g.region)) {

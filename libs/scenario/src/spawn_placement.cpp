@@ -1,6 +1,6 @@
 // Where each agent of a scene starts, who it is and where it goes: drawn
 // once, before the run, from the scene's seed (each spawner its own stream).
-#include "runtime_detail.hpp"
+#include "spawn_placement.hpp"
 
 #include "throng/core/error.hpp"
 #include "throng/core/rng.hpp"
@@ -16,21 +16,6 @@
 #include <unordered_map>
 
 namespace throng::scenario::detail {
-
-double radius_class(double radius) {
-  return std::max(1.0, std::ceil(radius / kRadiusClass - 1e-9)) * kRadiusClass;
-}
-
-const planning::GoalField& GoalFields::get(std::int32_t goal, double radius) {
-  const auto key = std::make_pair(goal, static_cast<std::int64_t>(std::llround(radius_class(radius) / kRadiusClass)));
-  const std::lock_guard lock(mutex_);
-  auto& field = fields_[key];
-  if (!field) {
-    const GoalSite& site = world_.goals.at(static_cast<std::size_t>(goal));
-    field = std::make_unique<planning::GoalField>(*world_.navmesh, site.target, site.cell, radius_class(radius));
-  }
-  return *field;
-}
 
 namespace {
 
@@ -209,7 +194,7 @@ struct Placement {
     return targets;
   }
 
-  void check_reachable(const SpawnerSpec& s, const PendingAgent& a) {
+  void check_reachable(const SpawnerSpec& s, const AgentToRelease& a) {
     if (world.open()) return;
     Vec2 from = a.params.position;
     std::uint32_t cell = a.cell;
@@ -227,7 +212,7 @@ struct Placement {
 // Per-agent destinations (random rule): drawn in parallel, each agent from
 // its own stream, until one is navigable, far enough and reachable.
 void draw_destinations(Placement& place, const SpawnerSpec& s, std::size_t spawner_index,
-                       std::vector<PendingAgent>& agents, std::size_t first) {
+                       std::vector<AgentToRelease>& agents, std::size_t first) {
   const RuleGoal& rule = *s.goal.rule;
   Aabb2 box;
   if (rule.area) {
@@ -245,7 +230,7 @@ void draw_destinations(Placement& place, const SpawnerSpec& s, std::size_t spawn
       [&] { return planning::HierarchicalPlanner(*place.world.navmesh); });
   std::vector<char> failed(agents.size() - first, 0);
   tbb::parallel_for(std::size_t{first}, agents.size(), [&](std::size_t i) {
-    PendingAgent& a = agents[i];
+    AgentToRelease& a = agents[i];
     std::vector<std::uint32_t> near;  // this task's scratch: the placement's own is not shared
     Rng rng(place.scene.simulation.seed, kDestinationStream + (spawner_index << 24) + (i - first));
     planning::HierarchicalPlanner& planner = planners.local();
@@ -270,9 +255,9 @@ void draw_destinations(Placement& place, const SpawnerSpec& s, std::size_t spawn
 
 }  // namespace
 
-std::vector<PendingAgent> place_agents(const SceneSpec& scene, const SceneWorld& world, GoalFields& fields) {
+std::vector<AgentToRelease> place_agents(const SceneSpec& scene, const SceneWorld& world, GoalFields& fields) {
   Placement place{scene, world, fields, crowd::WallIndex(world.walls), {}, {}};
-  std::vector<PendingAgent> agents;
+  std::vector<AgentToRelease> agents;
   agents.reserve(scene.agent_count());
   for (std::size_t k = 0; k < scene.spawners.size(); ++k) {
     const SpawnerSpec& s = scene.spawners[k];
@@ -291,7 +276,7 @@ std::vector<PendingAgent> place_agents(const SceneSpec& scene, const SceneWorld&
     const std::vector<Vec2> positions = scattered ? place.scatter(s, radii, rng, together) : place.given_positions(s);
     for (std::size_t i = 0; i < s.count; ++i) {
       const ProfileSpec& profile = *profiles[i];
-      PendingAgent a;
+      AgentToRelease a;
       a.spawner = static_cast<std::uint32_t>(k);
       a.release_s = s.release.kind == ReleaseKind::at_time
                         ? s.release.time_s
@@ -321,7 +306,7 @@ std::vector<PendingAgent> place_agents(const SceneSpec& scene, const SceneWorld&
     }
   }
   std::stable_sort(agents.begin(), agents.end(),
-                   [](const PendingAgent& a, const PendingAgent& b) { return a.release_s < b.release_s; });
+                   [](const AgentToRelease& a, const AgentToRelease& b) { return a.release_s < b.release_s; });
   return agents;
 }
 

@@ -1,7 +1,8 @@
 #include "throng/validation/scene_trace.hpp"
 
 #include "throng/scenario/scene_overrides.hpp"
-#include "throng/scenario/simulation.hpp"
+#include "throng/runtime/simulation.hpp"
+#include "throng/scenario/scene_runtime.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,8 @@ SceneTrace run_trace(const PreparedScene& prepared, const TraceOptions& o) {
   overrides.agents = o.agents;
   if (o.threads > 0) overrides.threads = o.threads;
   scenario::apply_overrides(spec, overrides);
-  scenario::Simulation sim(spec, *prepared.world);
+  const std::unique_ptr<runtime::Simulation> simulation = scenario::make_simulation(spec, *prepared.world);
+  runtime::Simulation& sim = *simulation;
 
   SceneTrace t;
   t.scene = spec.name;
@@ -35,8 +37,8 @@ SceneTrace run_trace(const PreparedScene& prepared, const TraceOptions& o) {
   t.seed = o.seed;
   t.dt = spec.simulation.dt;
   const auto record = [&] {
-    const scenario::TrajectoryFrame f = sim.frame();
-    for (const scenario::TrajectorySample& s : f.agents) {
+    const output::TrajectoryFrame f = sim.frame();
+    for (const output::TrajectorySample& s : f.agents) {
       if (s.id >= t.tracks.size()) t.tracks.resize(s.id + 1);
       AgentTrack& track = t.tracks[s.id];
       track.time_s.push_back(f.time_s);

@@ -28,8 +28,8 @@ std::vector<render::Series> crossings_over_time(const std::vector<std::pair<std:
 std::vector<render::Series> exits_over_time(const SceneTrace& t, const std::vector<std::string>& exit_names) {
   std::vector<std::pair<std::string, std::vector<double>>> exits;
   for (const std::string& name : exit_names) exits.emplace_back(name, std::vector<double>{});
-  for (const scenario::TrajectoryAgent& a : t.agents)
-    if (a.fate == scenario::AgentFate::exited && a.exit >= 0 && static_cast<std::size_t>(a.exit) < exits.size())
+  for (const output::TrajectoryAgent& a : t.agents)
+    if (a.fate == output::AgentFate::exited && a.exit >= 0 && static_cast<std::size_t>(a.exit) < exits.size())
       exits[static_cast<std::size_t>(a.exit)].second.push_back(static_cast<double>(a.end_step) * t.dt);
   for (auto& [name, times] : exits) std::sort(times.begin(), times.end());
   return crossings_over_time(exits);
@@ -58,8 +58,8 @@ TestResult test_exit_allocation(Context& c, crowd::LocalModel m) {
   for (int seed = 1; seed <= c.options().seeds; ++seed) {
     SceneTrace t = run_seed(c, "rimea-10-exit-allocation.toml", m, static_cast<std::uint64_t>(seed));
     std::size_t right = 0;
-    for (const scenario::TrajectoryAgent& a : t.agents)
-      if (a.fate == scenario::AgentFate::exited && a.exit >= 0 &&
+    for (const output::TrajectoryAgent& a : t.agents)
+      if (a.fate == output::AgentFate::exited && a.exit >= 0 &&
           scene.exit_names[static_cast<std::size_t>(a.exit)] == assigned[a.group])
         ++right;
     share.push_back(t.agents.empty() ? 0 : 100.0 * static_cast<double>(right) / static_cast<double>(t.agents.size()));
@@ -102,8 +102,8 @@ TestResult test_exit_choice(Context& c, crowd::LocalModel m) {
   for (int seed = 1; seed <= c.options().seeds; ++seed) {
     SceneTrace t = run_seed(c, "rimea-11-exit-choice.toml", m, static_cast<std::uint64_t>(seed));
     std::size_t a = 0, b = 0;
-    for (const scenario::TrajectoryAgent& agent : t.agents) {
-      if (agent.fate != scenario::AgentFate::exited) continue;
+    for (const output::TrajectoryAgent& agent : t.agents) {
+      if (agent.fate != output::AgentFate::exited) continue;
       if (agent.exit == static_cast<std::int32_t>(near)) ++a;
       if (agent.exit == static_cast<std::int32_t>(far)) ++b;
     }

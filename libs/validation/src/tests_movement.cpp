@@ -150,7 +150,7 @@ TestResult test_demographics(Context& c, crowd::LocalModel m) {
   for (int seed = 1; seed <= c.options().seeds; ++seed) {
     const SceneTrace t = run_seed(c, "rimea-07-demographics.toml", m, static_cast<std::uint64_t>(seed));
     std::vector<double> speeds;
-    for (const scenario::TrajectoryAgent& a : t.agents) speeds.push_back(a.preferred_speed);
+    for (const output::TrajectoryAgent& a : t.agents) speeds.push_back(a.preferred_speed);
     // What they walked: each agent's median speed once under way.
     for (const AgentTrack& track : t.tracks) {
       std::vector<double> v;

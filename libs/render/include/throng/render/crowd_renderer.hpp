@@ -10,7 +10,7 @@
 #include "throng/render/frame_sink.hpp"
 #include "throng/scenario/render_spec.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <span>
 #include <string>
@@ -21,12 +21,12 @@ namespace throng::render {
 
 // The agents' colour under each mode, for one frame. `table` is indexed by
 // agent id (the trajectory footer or Simulation::agent_table()).
-std::vector<Rgba> agent_colours(scenario::ColourMode mode, const scenario::TrajectoryFrame& frame,
-                                std::span<const scenario::TrajectoryAgent> table);
+std::vector<Rgba> agent_colours(scenario::ColourMode mode, const output::TrajectoryFrame& frame,
+                                std::span<const output::TrajectoryAgent> table);
 
 // Local density at each agent of the frame: agents (itself included) whose
 // centres lie within 1 m, per π m² [1/m²].
-std::vector<double> local_densities(const scenario::TrajectoryFrame& frame);
+std::vector<double> local_densities(const output::TrajectoryFrame& frame);
 
 // Colours used by the `stuck` mode.
 inline constexpr Rgba moving_colour{96, 128, 176, 255};
@@ -53,20 +53,20 @@ class CrowdRenderer {
 
   // Draws the frame and queues it on the sink; downsampling and the legend
   // happen on the sink's worker.
-  void render(const scenario::TrajectoryFrame& frame, std::span<const scenario::TrajectoryAgent> table,
+  void render(const output::TrajectoryFrame& frame, std::span<const output::TrajectoryAgent> table,
               FrameSink& sink);
   // The same, finished here: for tests and single pictures.
-  Image render_image(const scenario::TrajectoryFrame& frame, std::span<const scenario::TrajectoryAgent> table);
+  Image render_image(const output::TrajectoryFrame& frame, std::span<const output::TrajectoryAgent> table);
 
   // The camera of the last frame drawn.
   const CameraView& camera() const { return camera_; }
   std::string gl_description() const { return renderer_.gl_description(); }
 
  private:
-  Image draw(const scenario::TrajectoryFrame& frame, std::span<const scenario::TrajectoryAgent> table,
+  Image draw(const output::TrajectoryFrame& frame, std::span<const output::TrajectoryAgent> table,
              FinishFrame& finish);
-  void update_camera(const scenario::TrajectoryFrame& frame);
-  void update_trails(const scenario::TrajectoryFrame& frame);
+  void update_camera(const output::TrajectoryFrame& frame);
+  void update_trails(const output::TrajectoryFrame& frame);
 
   CrowdScene scene_;
   scenario::RenderSpec spec_;

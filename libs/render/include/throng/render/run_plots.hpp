@@ -4,6 +4,7 @@
 // and the flow through each exit over time.
 
 #include "throng/core/geometry.hpp"
+#include "throng/output/run_series.hpp"
 
 #include <filesystem>
 #include <span>
@@ -25,6 +26,11 @@ struct RunPlotFiles {
 // or when out_dir cannot be written; when none of the inputs exists.
 // `walls`: drawn over the density map when given (the navmesh's walls).
 RunPlotFiles write_run_plots(const std::filesystem::path& run_dir, const std::filesystem::path& out_dir,
+                             std::span<const Segment2> walls = {});
+
+// The same plots from a run's series kept in memory (the recorder's), as
+// `throng run` draws them when it ends; a plot whose series is empty is skipped.
+RunPlotFiles write_run_plots(const output::RunSeries& series, const std::filesystem::path& out_dir,
                              std::span<const Segment2> walls = {});
 
 }  // namespace throng::render

@@ -4,8 +4,8 @@
 // read_scene turns it into the plain data below, which the runtime consumes;
 // everything that can be checked without the navmesh is checked here.
 
-#include "throng/crowd/avoidance.hpp"
-#include "throng/crowd/neighbours.hpp"
+#include "throng/runtime/goal_kind.hpp"
+#include "throng/runtime/parameters.hpp"
 #include "throng/scenario/bake_config.hpp"
 #include "throng/scenario/distribution.hpp"
 #include "throng/scenario/regions.hpp"
@@ -29,31 +29,10 @@ struct SceneSource {
   std::filesystem::path path;  // resolved against the scene file's folder; empty when open
 };
 
-enum class StopCondition { all_exited, duration };
-// What happens to an agent that reaches its final goal: it counts as exited
-// either way.
-enum class OnExit { remove, stand };
-
 // [simulation]
-struct SimulationSpec {
-  double dt = 0.1;  // [s] [Limit: > 0]
-  StopCondition stop = StopCondition::all_exited;
-  std::optional<double> duration_s;  // [s] [Limit: > 0] required by stop = duration; a cap otherwise
-  std::uint64_t max_steps = 0;       // 0: no cap
-  std::uint64_t seed = 1;
-  int threads = 0;  // 0: every core
-  crowd::LocalModel local_model = crowd::LocalModel::clearpath1;
-  crowd::NeighbourGraph neighbour_graph = crowd::NeighbourGraph::delaunay;
-  std::size_t max_neighbours = 10;     // [Limit: >= 1]
-  double neighbour_distance_m = 15.0;  // [m] [Limit: > 0]
-  double time_horizon_s = 2.0;         // [s] [Limit: > 0] ΔT against agents
-  double wall_time_horizon_s = 1.0;    // [s] [Limit: > 0] ΔT against walls
-  OnExit on_exit = OnExit::remove;
-  double stuck_after_s = 60.0;  // [s] [Limit: > 0] no progress this long: counted as stuck
-  // Preferred speeds capped by Weidmann's speed-density relation at each
-  // agent's local density (crowd/density_speed.hpp).
-  bool density_speed = true;
-};
+using runtime::OnExit;
+using runtime::StopCondition;
+using SimulationSpec = runtime::Parameters;
 
 // [[profile]]: the body and walking behaviour of a kind of agent.
 struct ProfileSpec {
@@ -117,7 +96,7 @@ struct SpawnerSpec {
   int line = 0;             // of its [[spawner]] header, for the runtime's messages
 };
 
-enum class GoalKind { exit, waypoint };
+using runtime::GoalKind;
 
 // [[goal]]
 struct GoalSpec {

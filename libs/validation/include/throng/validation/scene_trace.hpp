@@ -7,7 +7,7 @@
 #include "throng/crowd/avoidance.hpp"
 #include "throng/scenario/scene.hpp"
 #include "throng/scenario/scene_world.hpp"
-#include "throng/scenario/trajectory_file.hpp"
+#include "throng/output/trajectory_file.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -43,7 +43,7 @@ struct SceneTrace {
   double evacuation_time_s = -1;  // negative when someone did not get out
   std::size_t spawned = 0, exited = 0, stuck = 0;
   std::size_t collisions = 0, wall_penetrations = 0;
-  std::vector<scenario::TrajectoryAgent> agents;  // by id
+  std::vector<output::TrajectoryAgent> agents;  // by id
   std::vector<AgentTrack> tracks;                 // by id
   std::vector<std::size_t> finished_at_goal;      // per scene goal
 
