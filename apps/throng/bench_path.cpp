@@ -324,7 +324,7 @@ int run_bench_path(const BenchOptions& o) {
       if (!walls[level].clear(p, wall_clearance)) return false;
       const double level_height = nav.cells.level_heights[level];
       cell = locator.locate(Vec3(p.x(), p.y(), level_height));
-      if (cell == planning::no_cell || nav.cells.cells[cell].level != level) return false;
+      if (cell == planning::kNoCell || nav.cells.cells[cell].level != level) return false;
       const std::optional<double> z = floor.at(p);
       if (!z) return false;
       out = Vec3(p.x(), p.y(), *z);

@@ -36,7 +36,7 @@ nlohmann::json describe(const InspectOptions& o, const navmesh::NavMesh& n) {
   nlohmann::json j;
   j["file"] = o.input.string();
   j["kind"] = "navmesh";
-  j["format_version"] = navmesh::navmesh_format_version;
+  j["format_version"] = navmesh::kNavmeshFormatVersion;
   j["source"] = n.source_name;
   j["source_hash"] = to_hex(n.source_hash);
   j["cells"] = n.cells.cells.size();

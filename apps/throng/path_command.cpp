@@ -24,7 +24,7 @@ namespace {
 std::uint32_t locate_or_fail(const planning::CellLocator& locator, const Vec3& p, const char* what,
                              const std::filesystem::path& file) {
   const std::uint32_t cell = locator.locate(p);
-  if (cell == planning::no_cell) {
+  if (cell == planning::kNoCell) {
     char message[160];
     std::snprintf(message, sizeof message, "the %s point (%.3f, %.3f, %.3f) is not on the navigable area", what, p.x(),
                   p.y(), p.z());

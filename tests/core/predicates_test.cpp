@@ -11,11 +11,11 @@
 namespace throng {
 namespace {
 
-constexpr double grid = 0x1.0p-20;
+constexpr double kGrid = 0x1.0p-20;
 
 struct GridPoint {
   std::int64_t x, y;
-  Vec2 v() const { return {static_cast<double>(x) * grid, static_cast<double>(y) * grid}; }
+  Vec2 v() const { return {static_cast<double>(x) * kGrid, static_cast<double>(y) * kGrid}; }
 };
 
 __extension__ using i128 = __int128;

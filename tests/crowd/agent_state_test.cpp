@@ -19,10 +19,10 @@ TEST(AgentState, IdsStayStableWhenOthersAreRemoved) {
   for (int i = 0; i < 5; ++i) ids.push_back(crowd.add(at(i)));
   crowd.remove_slot(crowd.slot_of(ids[1]));
   ASSERT_EQ(crowd.size(), 4u);
-  EXPECT_EQ(crowd.slot_of(ids[1]), AgentState::npos);
+  EXPECT_EQ(crowd.slot_of(ids[1]), AgentState::kNpos);
   for (int i : {0, 2, 3, 4}) {
     const std::size_t slot = crowd.slot_of(ids[i]);
-    ASSERT_NE(slot, AgentState::npos);
+    ASSERT_NE(slot, AgentState::kNpos);
     EXPECT_EQ(crowd.id[slot], ids[i]);
     EXPECT_DOUBLE_EQ(crowd.px[slot], i);  // every array moved together
   }

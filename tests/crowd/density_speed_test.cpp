@@ -11,7 +11,7 @@ namespace throng::crowd {
 namespace {
 
 TEST(DensitySpeed, WeidmannValues) {
-  // VALIDATION.md's table of the relation.
+  // Weidmann's (1993) relation at 0.5 to 5 /m², to two decimals.
   const std::pair<double, double> table[] = {{0.5, 1.30}, {1, 1.06}, {2, 0.61}, {3, 0.33}, {4, 0.16}, {5, 0.04}};
   for (const auto& [rho, v] : table) EXPECT_NEAR(weidmann_speed(rho), v, 0.01) << rho;
   EXPECT_DOUBLE_EQ(weidmann_speed(0), 1.34);

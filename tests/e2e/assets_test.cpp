@@ -14,9 +14,9 @@
 namespace throng::test {
 namespace {
 
-const std::filesystem::path source_dir = THRONG_SOURCE_DIR;
-const std::filesystem::path generated_dir = THRONG_GENERATED_ASSETS;
-const std::filesystem::path external_dir = THRONG_EXTERNAL_ASSETS;
+const std::filesystem::path kSourceDir = THRONG_SOURCE_DIR;
+const std::filesystem::path kGeneratedDir = THRONG_GENERATED_ASSETS;
+const std::filesystem::path kExternalDir = THRONG_EXTERNAL_ASSETS;
 
 nlohmann::json inspect_json(const std::filesystem::path& model, const std::vector<std::string>& extra = {}) {
   std::vector<std::string> args = {"inspect", model.string(), "--json"};
@@ -51,7 +51,7 @@ std::vector<std::string> exit_names(const nlohmann::json& j) {
 }
 
 TEST(Assets, BuildingIsAnOfficeFloorWithTwoExits) {
-  const auto j = inspect_json(source_dir / "assets/building.glb");
+  const auto j = inspect_json(kSourceDir / "assets/building.glb");
   ASSERT_FALSE(j.empty());
   const double sx = j["size_m"][0], sy = j["size_m"][1], sz = j["size_m"][2];
   EXPECT_NEAR(sx, 60, 6);
@@ -72,7 +72,7 @@ TEST(Assets, CommittedBuildingMatchesItsGenerator) {
   const auto dir = scratch_dir("building_regen");
   const RunResult r = run_program(THRONG_ASSETGEN_EXE, {"building", "--seed", "1", "-o", (dir / "b.glb").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(read_bytes(dir / "b.glb"), read_bytes(source_dir / "assets/building.glb"));
+  EXPECT_EQ(read_bytes(dir / "b.glb"), read_bytes(kSourceDir / "assets/building.glb"));
 }
 
 TEST(Assets, GeneratorsAreDeterministicAndSeedDependent) {
@@ -87,21 +87,21 @@ TEST(Assets, GeneratorsAreDeterministicAndSeedDependent) {
 }
 
 TEST(Assets, StadiumHasSeatsGatesAndObstacles) {
-  const auto j = inspect_json(generated_dir / "stadium.glb");
+  const auto j = inspect_json(kGeneratedDir / "stadium.glb");
   ASSERT_FALSE(j.empty());
   EXPECT_NEAR(j["size_m"][0].get<double>(), 200, 25);
   EXPECT_NEAR(j["size_m"][1].get<double>(), 160, 25);
   EXPECT_GE(j["exits"].size(), 16u);
   EXPECT_GE(j["objects"].get<int>(), 1200);
   EXPECT_LE(j["objects"].get<int>(), 1800);
-  const std::string seats = read_bytes(generated_dir / "stadium_seats.csv");
+  const std::string seats = read_bytes(kGeneratedDir / "stadium_seats.csv");
   const auto lines = std::count(seats.begin(), seats.end(), '\n') - 1;  // minus the header
   EXPECT_GE(lines, 23000);
   EXPECT_LE(lines, 27000);
 }
 
 TEST(Assets, CityHasAboutTwentySixHundredBuildings) {
-  const auto j = inspect_json(generated_dir / "city.glb");
+  const auto j = inspect_json(kGeneratedDir / "city.glb");
   ASSERT_FALSE(j.empty());
   EXPECT_NEAR(j["size_m"][0].get<double>(), 1300, 20);
   EXPECT_NEAR(j["size_m"][1].get<double>(), 1300, 20);
@@ -115,7 +115,7 @@ TEST(Assets, CityHasAboutTwentySixHundredBuildings) {
 
 TEST(Assets, PicturesOfEverySceneModel) {
   const auto dir = scratch_dir("asset_pictures");
-  for (const auto& model : {source_dir / "assets/building.glb", generated_dir / "stadium.glb", generated_dir / "city.glb"}) {
+  for (const auto& model : {kSourceDir / "assets/building.glb", kGeneratedDir / "stadium.glb", kGeneratedDir / "city.glb"}) {
     const auto png = dir / (model.stem().string() + ".png");
     const RunResult r = run_program(THRONG_EXE, {"-q", "inspect", model.string(), "--png", png.string(), "--size", "800"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -126,7 +126,7 @@ TEST(Assets, PicturesOfEverySceneModel) {
 struct ExternalMesh {
   const char* file;
   std::size_t triangles;
-  double min_x, max_x;  // from SOURCE.md (Y up; x is unchanged by the conversion)
+  double min_x, max_x;  // the mesh's x extent in its .obj (Y up; x is unchanged by the conversion)
 };
 
 TEST(Assets, ExternalRecastMeshesLoadInPlace) {
@@ -136,7 +136,7 @@ TEST(Assets, ExternalRecastMeshesLoadInPlace) {
   const auto dir = scratch_dir("external_pictures");
   for (const auto& m : meshes) {
     SCOPED_TRACE(m.file);
-    const auto path = external_dir / m.file;
+    const auto path = kExternalDir / m.file;
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
     const auto j = inspect_json(path, {"--png", (dir / (std::string(m.file) + ".png")).string(), "--size", "600"});
     ASSERT_FALSE(j.empty());

@@ -14,8 +14,8 @@
 namespace throng::test {
 namespace {
 
-const std::filesystem::path source_dir = THRONG_SOURCE_DIR;
-const std::filesystem::path external_dir = THRONG_EXTERNAL_ASSETS;
+const std::filesystem::path kSourceDir = THRONG_SOURCE_DIR;
+const std::filesystem::path kExternalDir = THRONG_EXTERNAL_ASSETS;
 
 RunResult throng(const std::vector<std::string>& args) { return run_program(THRONG_EXE, args); }
 
@@ -60,7 +60,7 @@ std::string floor_with_boxes(double w, double d, const std::vector<std::array<do
 TEST(Bake, BuildingBakesToANavmeshWithEveryStage) {
   const auto dir = scratch_dir("bake_building");
   const auto out = dir / "building.navmesh";
-  const RunResult r = throng({"bake", (source_dir / "assets/building.glb").string(), "-o", out.string()});
+  const RunResult r = throng({"bake", (kSourceDir / "assets/building.glb").string(), "-o", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* word : {"slice", "cells", "portals", "tree depth", "dead ends", "crossroads"})
     EXPECT_NE(r.out.find(word), std::string::npos) << word << "\n" << r.out;
@@ -94,7 +94,7 @@ TEST(Bake, BuildingBakesToANavmeshWithEveryStage) {
 
 TEST(Bake, SameModelAndOptionsGiveTheSameBytes) {
   const auto dir = scratch_dir("bake_determinism");
-  const std::string model = (source_dir / "assets/building.glb").string();
+  const std::string model = (kSourceDir / "assets/building.glb").string();
   ASSERT_EQ(throng({"-q", "bake", model, "-o", (dir / "a.navmesh").string()}).exit_code, 0);
   ASSERT_EQ(throng({"-q", "bake", model, "-o", (dir / "b.navmesh").string()}).exit_code, 0);
   EXPECT_EQ(read_bytes(dir / "a.navmesh"), read_bytes(dir / "b.navmesh"));
@@ -105,7 +105,7 @@ TEST(Bake, ExternalMeshesBake) {
   for (const char* name : {"nav_test.obj", "dungeon.obj", "undulating.obj"}) {
     SCOPED_TRACE(name);
     const auto out = dir / (std::string(name) + ".navmesh");
-    const RunResult r = throng({"-q", "bake", (external_dir / name).string(), "-o", out.string()});
+    const RunResult r = throng({"-q", "bake", (kExternalDir / name).string(), "-o", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = inspect_json(out);
     EXPECT_GT(j["cells"].get<int>(), 10);

@@ -14,8 +14,8 @@
 namespace throng::test {
 namespace {
 
-const std::filesystem::path scenes_dir = std::filesystem::path(THRONG_SOURCE_DIR) / "scenes/validation";
-const std::filesystem::path generated_dir = THRONG_GENERATED_ASSETS;
+const std::filesystem::path kScenesDir = std::filesystem::path(THRONG_SOURCE_DIR) / "scenes/validation";
+const std::filesystem::path kGeneratedDir = THRONG_GENERATED_ASSETS;
 
 RunResult throng(const std::vector<std::string>& args) { return run_program(THRONG_EXE, args); }
 
@@ -34,7 +34,7 @@ nlohmann::json read_summary(const std::filesystem::path& dir) {
 // `throng -q run SCENE` into the scratch folder; the models are found in the
 // build's generated assets, where `throng` looks when THRONG_ASSET_PATH is unset.
 RunResult run_scene(const std::string& stem, const std::vector<std::string>& extra) {
-  std::vector<std::string> args = {"-q", "run", (scenes_dir / (stem + ".toml")).string(),
+  std::vector<std::string> args = {"-q", "run", (kScenesDir / (stem + ".toml")).string(),
                                    "-o", (work_dir() / stem).string(),
                                    "--cache", (work_dir() / "cache").string()};
   args.insert(args.end(), extra.begin(), extra.end());
@@ -81,7 +81,7 @@ TEST(ValidationScenes, ModelsBakeToTheirClearArea) {
       {"door-flow-140", door_flow(1.4)},
       {"door-flow-160", door_flow(1.6)}};
   for (const auto& [stem, area] : models) {
-    const std::filesystem::path model = generated_dir / (std::string(stem) + ".glb");
+    const std::filesystem::path model = kGeneratedDir / (std::string(stem) + ".glb");
     const std::filesystem::path navmesh = work_dir() / (std::string(stem) + ".navmesh");
     const RunResult r = throng({"-q", "bake", model.string(), "-o", navmesh.string(), "--json"});
     ASSERT_EQ(r.exit_code, 0) << stem << ": " << r.err;

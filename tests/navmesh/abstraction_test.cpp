@@ -24,14 +24,14 @@ namespace {
 
 using test_meshes::grid_mesh;
 using Ids = std::vector<std::uint32_t>;
-constexpr std::uint32_t none = AbstractNode::none;
+constexpr std::uint32_t kNone = AbstractNode::kNone;
 
 // Connected components of the cell graph, as a component id per cell.
 Ids cell_components(const CellMesh& mesh, const Topology& topology, std::uint32_t& count) {
-  Ids component(mesh.cells.size(), none);
+  Ids component(mesh.cells.size(), kNone);
   count = 0;
   for (std::uint32_t start = 0; start < mesh.cells.size(); ++start) {
-    if (component[start] != none) continue;
+    if (component[start] != kNone) continue;
     std::deque<std::uint32_t> open{start};
     component[start] = count;
     while (!open.empty()) {
@@ -39,7 +39,7 @@ Ids cell_components(const CellMesh& mesh, const Topology& topology, std::uint32_
       open.pop_front();
       for (std::uint32_t p : topology.cell_portals[c])
         for (std::uint32_t other : mesh.portals[p].cells)
-          if (component[other] == none) {
+          if (component[other] == kNone) {
             component[other] = count;
             open.push_back(other);
           }
@@ -99,7 +99,7 @@ Ids expected_boundary(const CellMesh& mesh, const Topology& topology, const Ids&
 
 std::uint32_t distance_to_root(const AbstractionTree& tree, std::uint32_t node) {
   std::uint32_t steps = 0;
-  while (tree.nodes[node].parent != none && steps <= tree.nodes.size()) {
+  while (tree.nodes[node].parent != kNone && steps <= tree.nodes.size()) {
     node = tree.nodes[node].parent;
     ++steps;
   }
@@ -112,7 +112,7 @@ void expect_valid_tree(const CellMesh& mesh, const Topology& topology, const Abs
   const auto cells = static_cast<std::uint32_t>(mesh.cells.size());
   ASSERT_EQ(tree.leaf_count, cells);
   ASSERT_LT(tree.root, tree.nodes.size());
-  EXPECT_EQ(tree.nodes[tree.root].parent, none);
+  EXPECT_EQ(tree.nodes[tree.root].parent, kNone);
   EXPECT_EQ(tree.depth, tree.nodes[tree.root].height);
   std::uint32_t components = 0;
   cell_components(mesh, topology, components);
@@ -126,7 +126,7 @@ void expect_valid_tree(const CellMesh& mesh, const Topology& topology, const Abs
   for (std::uint32_t n = 0; n < tree.nodes.size(); ++n) {
     const AbstractNode& node = tree.nodes[n];
     EXPECT_EQ(node.children.empty(), n < cells) << "nodes below leaf_count are the leaves";
-    EXPECT_EQ(node.parent == none, n == tree.root) << "only the root lacks a parent: " << n;
+    EXPECT_EQ(node.parent == kNone, n == tree.root) << "only the root lacks a parent: " << n;
     std::uint32_t height = 0;
     for (std::uint32_t child : node.children) {
       EXPECT_EQ(tree.nodes[child].parent, n);
@@ -246,7 +246,7 @@ TEST(Abstraction, SingleCellAndEmptyMesh) {
   EXPECT_EQ(one.root, 0u);
   EXPECT_EQ(one.depth, 0u);
   const AbstractionTree empty = build_abstraction(CellMesh{}, Topology{});
-  EXPECT_EQ(empty.root, none);
+  EXPECT_EQ(empty.root, kNone);
   EXPECT_TRUE(empty.nodes.empty());
 }
 

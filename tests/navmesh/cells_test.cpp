@@ -47,7 +47,7 @@ Triangulation make_triangulation(std::vector<Vec2> points, const std::vector<Tri
   for (std::uint32_t f = 0; f < triangles.size(); ++f)
     for (std::uint32_t i = 0; i < 3; ++i) directed[{triangles[f][(i + 1) % 3], triangles[f][(i + 2) % 3]}] = {f, i};
   t.neighbours.assign(triangles.size(),
-                      {Triangulation::no_neighbour, Triangulation::no_neighbour, Triangulation::no_neighbour});
+                      {Triangulation::kNoNeighbour, Triangulation::kNoNeighbour, Triangulation::kNoNeighbour});
   t.constrained.assign(triangles.size(), {0, 0, 0});
   for (std::uint32_t f = 0; f < triangles.size(); ++f)
     for (std::uint32_t i = 0; i < 3; ++i) {
@@ -322,7 +322,7 @@ void check_portals(const CellMesh& m) {
   std::vector<std::set<std::uint32_t>> users(m.portals.size());
   for (std::uint32_t k = 0; k < m.cells.size(); ++k)
     for (const std::int32_t p : m.cells[k].edge_portal) {
-      if (p == CellMesh::no_portal) continue;
+      if (p == CellMesh::kNoPortal) continue;
       ASSERT_GE(p, 0);
       ASSERT_LT(static_cast<std::size_t>(p), m.portals.size());
       users[static_cast<std::size_t>(p)].insert(k);
@@ -393,9 +393,9 @@ std::set<VertexPair> check_edges_against_input(const Triangulation& t, const Cel
       }
       ++uses[e];
       if (kind->second == EdgeKind::wall)
-        EXPECT_EQ(c.edge_portal[i], CellMesh::no_portal) << "cell " << k << " has a portal on a wall";
+        EXPECT_EQ(c.edge_portal[i], CellMesh::kNoPortal) << "cell " << k << " has a portal on a wall";
       else
-        EXPECT_NE(c.edge_portal[i], CellMesh::no_portal) << "cell " << k << " has a free edge that is no portal";
+        EXPECT_NE(c.edge_portal[i], CellMesh::kNoPortal) << "cell " << k << " has a free edge that is no portal";
     }
   }
   std::set<VertexPair> interior;
@@ -585,7 +585,7 @@ TEST(MergeCells, FreeEdgeTowardsABlockedFaceIsAWall) {
   ASSERT_EQ(m.cells.size(), 1u);
   EXPECT_EQ(m.cells[0].vertices.size(), 3u);
   EXPECT_TRUE(m.portals.empty());
-  EXPECT_EQ(m.cells[0].edge_portal, (std::vector<std::int32_t>(3, CellMesh::no_portal)));
+  EXPECT_EQ(m.cells[0].edge_portal, (std::vector<std::int32_t>(3, CellMesh::kNoPortal)));
   EXPECT_EQ(m.vertices.size(), 3u) << "only used vertices are kept";
   check_all(t, m, 5);
 }

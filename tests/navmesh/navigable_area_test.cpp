@@ -71,7 +71,7 @@ void expect_valid(const Triangulation& t) {
     ASSERT_EQ(orientation(t.vertices[v[0]], t.vertices[v[1]], t.vertices[v[2]]), Orientation::counter_clockwise);
     for (std::size_t i = 0; i < 3; ++i) {
       const std::int32_t n = t.neighbours[f][i];
-      if (n == Triangulation::no_neighbour) continue;
+      if (n == Triangulation::kNoNeighbour) continue;
       const auto& w = t.triangles[static_cast<std::size_t>(n)];
       const std::uint32_t p = v[(i + 1) % 3], q = v[(i + 2) % 3];
       bool found = false;

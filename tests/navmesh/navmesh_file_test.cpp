@@ -39,7 +39,7 @@ NavMesh small_navmesh() {
   n.cells.cells = {{{0, 1, 4, 5}, {-1, 0, -1, -1}, 0, 1.0}, {{1, 2, 3, 4}, {-1, -1, -1, 0}, 0, 1.0}};
   n.cells.portals = {{1, 4, {0, 1}, 1.0}};
   n.tree.leaf_count = 2;
-  n.tree.nodes = {{{}, 2, 0, {0}}, {{}, 2, 0, {0}}, {{0, 1}, AbstractNode::none, 1, {}}};
+  n.tree.nodes = {{{}, 2, 0, {0}}, {{}, 2, 0, {0}}, {{0, 1}, AbstractNode::kNone, 1, {}}};
   n.tree.root = 2;
   n.tree.depth = 1;
   n.roadmap.keys_per_portal = 1;

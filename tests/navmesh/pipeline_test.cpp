@@ -742,9 +742,9 @@ void check_structure(const NavMesh& nav, const std::string& name) {
   ASSERT_EQ(tree.leaf_count, cm.cells.size()) << name;
   ASSERT_LT(tree.root, tree.nodes.size()) << name;
   std::size_t roots = 0;
-  for (const AbstractNode& node : tree.nodes) roots += node.parent == AbstractNode::none ? 1 : 0;
+  for (const AbstractNode& node : tree.nodes) roots += node.parent == AbstractNode::kNone ? 1 : 0;
   EXPECT_EQ(roots, 1u) << name;
-  EXPECT_EQ(tree.nodes[tree.root].parent, AbstractNode::none) << name;
+  EXPECT_EQ(tree.nodes[tree.root].parent, AbstractNode::kNone) << name;
   std::vector<std::uint8_t> seen(tree.nodes.size(), 0);
   std::vector<std::uint32_t> stack{tree.root};
   std::size_t leaves = 0, revisits = 0;

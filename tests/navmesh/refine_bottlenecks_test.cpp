@@ -56,7 +56,7 @@ void expect_valid(const Triangulation& t) {
         << "face " << f;
     for (std::size_t i = 0; i < 3; ++i) {
       const std::int32_t n = t.neighbours[f][i];
-      if (n == Triangulation::no_neighbour) continue;
+      if (n == Triangulation::kNoNeighbour) continue;
       const auto un = static_cast<std::size_t>(n);
       const auto& w = t.triangles[un];
       const std::uint32_t p = v[(i + 1) % 3], q = v[(i + 2) % 3];
@@ -87,7 +87,7 @@ std::vector<Edge> free_edges(const Triangulation& t) {
     if (!t.navigable[f]) continue;
     for (std::size_t i = 0; i < 3; ++i) {
       const std::int32_t n = t.neighbours[f][i];
-      if (t.constrained[f][i] || (n != Triangulation::no_neighbour && static_cast<std::size_t>(n) < f)) continue;
+      if (t.constrained[f][i] || (n != Triangulation::kNoNeighbour && static_cast<std::size_t>(n) < f)) continue;
       edges.push_back({t.vertices[t.triangles[f][(i + 1) % 3]], t.vertices[t.triangles[f][(i + 2) % 3]]});
     }
   }

@@ -29,7 +29,7 @@ namespace {
 
 using test_meshes::grid_mesh;
 using Ids = std::vector<std::uint32_t>;
-constexpr double tolerance = 1e-9;
+constexpr double kTolerance = 1e-9;
 
 struct Baked {
   CellMesh mesh;
@@ -39,9 +39,9 @@ struct Baked {
 };
 
 // No cap on the size of the nodes that store paths, unless a test asks.
-constexpr int unlimited_boundary = 1 << 30;
+constexpr int kUnlimitedBoundary = 1 << 30;
 
-BakeParams params_with(int keys, double radius, int max_boundary_keys = unlimited_boundary) {
+BakeParams params_with(int keys, double radius, int max_boundary_keys = kUnlimitedBoundary) {
   BakeParams params;
   params.key_points = keys;
   params.agent_radius = radius;
@@ -49,7 +49,7 @@ BakeParams params_with(int keys, double radius, int max_boundary_keys = unlimite
   return params;
 }
 
-Baked bake(CellMesh mesh, int keys = 1, double radius = 0.25, int max_boundary_keys = unlimited_boundary) {
+Baked bake(CellMesh mesh, int keys = 1, double radius = 0.25, int max_boundary_keys = kUnlimitedBoundary) {
   Baked baked{std::move(mesh), {}, {}, {}};
   baked.topology = build_topology(baked.mesh);
   baked.tree = build_abstraction(baked.mesh, baked.topology);
@@ -177,7 +177,7 @@ void expect_abstract_paths_are_shortest(const Baked& baked) {
       ASSERT_GE(expansion.points.size(), 2u);
       EXPECT_EQ(expansion.points.front(), key_position(roadmap, path.from));
       EXPECT_EQ(expansion.points.back(), key_position(roadmap, path.to));
-      EXPECT_NEAR(polyline_length(expansion.points), path.length, tolerance);
+      EXPECT_NEAR(polyline_length(expansion.points), path.length, kTolerance);
     }
     Ids keys;
     for (std::uint32_t p : tree.nodes[n].boundary_portals)
@@ -190,7 +190,7 @@ void expect_abstract_paths_are_shortest(const Baked& baked) {
         const bool reachable = distance[t] < std::numeric_limits<double>::infinity();
         ASSERT_EQ(found != stored.end(), reachable) << "node " << n << " keys " << s << "-" << t;
         if (!reachable) continue;
-        EXPECT_NEAR(roadmap.paths[found->second].length, distance[t], tolerance) << "node " << n;
+        EXPECT_NEAR(roadmap.paths[found->second].length, distance[t], kTolerance) << "node " << n;
         ++checked;
       }
     }
@@ -211,9 +211,9 @@ TEST(Roadmap, KeyPointsLieOnTheirPortalsClearOfTheEnds) {
         const Vec2& a = mesh.vertices[mesh.portals[point.portal].a];
         const Vec2& b = mesh.vertices[mesh.portals[point.portal].b];
         const Vec2 along = (b - a).normalized();
-        EXPECT_NEAR(cross(along, point.position - a), 0.0, tolerance) << "on the portal's line";
-        EXPECT_GE((point.position - a).dot(along), radius - tolerance);
-        EXPECT_GE((b - point.position).dot(along), radius - tolerance);
+        EXPECT_NEAR(cross(along, point.position - a), 0.0, kTolerance) << "on the portal's line";
+        EXPECT_GE((point.position - a).dot(along), radius - kTolerance);
+        EXPECT_GE((b - point.position).dot(along), radius - kTolerance);
       }
     }
   }
@@ -222,10 +222,10 @@ TEST(Roadmap, KeyPointsLieOnTheirPortalsClearOfTheEnds) {
 TEST(Roadmap, KeyPointsSpreadEvenlyBetweenTheClearances) {
   const Roadmap roadmap = bake(grid_mesh({".."}), 3, 0.25).roadmap;
   ASSERT_EQ(roadmap.key_points.size(), 3u);
-  EXPECT_NEAR(roadmap.key_points[0].position.y(), 0.25, tolerance);
-  EXPECT_NEAR(roadmap.key_points[1].position.y(), 0.5, tolerance);
-  EXPECT_NEAR(roadmap.key_points[2].position.y(), 0.75, tolerance);
-  for (const KeyPoint& point : roadmap.key_points) EXPECT_NEAR(point.position.x(), 1.0, tolerance);
+  EXPECT_NEAR(roadmap.key_points[0].position.y(), 0.25, kTolerance);
+  EXPECT_NEAR(roadmap.key_points[1].position.y(), 0.5, kTolerance);
+  EXPECT_NEAR(roadmap.key_points[2].position.y(), 0.75, kTolerance);
+  for (const KeyPoint& point : roadmap.key_points) EXPECT_NEAR(point.position.x(), 1.0, kTolerance);
 }
 
 TEST(Roadmap, NarrowPortalsGetAllKeysAtTheMiddle) {
@@ -233,7 +233,7 @@ TEST(Roadmap, NarrowPortalsGetAllKeysAtTheMiddle) {
   for (const KeyPoint& point : baked.roadmap.key_points) {
     const Portal& portal = baked.mesh.portals[point.portal];
     const Vec2 middle = (baked.mesh.vertices[portal.a] + baked.mesh.vertices[portal.b]) / 2;
-    EXPECT_NEAR((point.position - middle).norm(), 0.0, tolerance);
+    EXPECT_NEAR((point.position - middle).norm(), 0.0, kTolerance);
   }
 }
 
@@ -251,7 +251,8 @@ TEST(Roadmap, CellsJoinEveryPairOfKeyPointsOnDifferentPortals) {
         EXPECT_EQ(path.part_count, 0u);
         for (std::uint32_t key : {path.from, path.to})
           EXPECT_TRUE(std::binary_search(portals.begin(), portals.end(), roadmap.key_points[key].portal));
-        EXPECT_NEAR(path.length, (key_position(roadmap, path.to) - key_position(roadmap, path.from)).norm(), tolerance);
+        EXPECT_NEAR(path.length, (key_position(roadmap, path.to) - key_position(roadmap, path.from)).norm(),
+                    kTolerance);
       }
     }
     expect_ranges_and_references(baked);
@@ -267,17 +268,17 @@ TEST(Roadmap, CorridorNodeHasOneStraightPath) {
                                       "...#######..."}));
   // clang-format on
   const std::vector<Ids> leaves = leaves_under(baked.tree);
-  std::uint32_t corridor = AbstractNode::none;
+  std::uint32_t corridor = AbstractNode::kNone;
   for (std::uint32_t n = baked.tree.leaf_count; n < baked.tree.nodes.size(); ++n) {
     Ids sorted = leaves[n];
     std::sort(sorted.begin(), sorted.end());
     if (sorted == Ids{9, 10, 11, 12, 13, 14, 15}) corridor = n;
   }
-  ASSERT_NE(corridor, AbstractNode::none);
+  ASSERT_NE(corridor, AbstractNode::kNone);
   const Roadmap& roadmap = baked.roadmap;
   ASSERT_EQ(roadmap.node_first_path[corridor + 1] - roadmap.node_first_path[corridor], 1u);
   const RoadmapPath& path = roadmap.paths[roadmap.node_first_path[corridor]];
-  EXPECT_NEAR(path.length, 7.0, tolerance);
+  EXPECT_NEAR(path.length, 7.0, kTolerance);
   Expansion expansion;
   expand(roadmap, roadmap.node_first_path[corridor], false, expansion);
   EXPECT_EQ(expansion.points.size(), 8u);
@@ -399,8 +400,8 @@ TEST(Roadmap, LargeSyntheticMeshesBakeQuickly) {
       EXPECT_EQ(roadmap.node_first_path.back(), roadmap.paths.size());
       EXPECT_LT(tree_s + roadmap_s, 20.0) << c.name;
     }
-    ASSERT_NE(tree.root, AbstractNode::none);
-    EXPECT_EQ(tree.nodes[tree.root].parent, AbstractNode::none);
+    ASSERT_NE(tree.root, AbstractNode::kNone);
+    EXPECT_EQ(tree.nodes[tree.root].parent, AbstractNode::kNone);
   }
 }
 

@@ -30,7 +30,7 @@ CellMesh mesh_from_polygons(std::vector<Vec2> vertices, std::vector<std::vector<
     if (twice_area < 0) std::reverse(loop.begin(), loop.end());
     ConvexCell cell;
     cell.vertices = loop;
-    cell.edge_portal.assign(loop.size(), CellMesh::no_portal);
+    cell.edge_portal.assign(loop.size(), CellMesh::kNoPortal);
     cell.area = std::abs(twice_area) / 2;
     const auto c = static_cast<std::uint32_t>(mesh.cells.size());
     for (std::size_t i = 0; i < loop.size(); ++i) {

@@ -43,7 +43,7 @@ NavMesh make_navmesh(std::vector<Vec2> vertices, const std::vector<std::vector<s
   for (std::size_t c = 0; c < loops.size(); ++c) {
     navmesh::ConvexCell cell;
     cell.vertices = loops[c];
-    cell.edge_portal.assign(loops[c].size(), CellMesh::no_portal);
+    cell.edge_portal.assign(loops[c].size(), CellMesh::kNoPortal);
     cell.level = levels.empty() ? 0 : levels[c];
     Polygon2 polygon;
     for (const std::uint32_t v : loops[c]) polygon.vertices.push_back(mesh.vertices[v]);
@@ -100,9 +100,9 @@ TEST(CellLocatorHandMade, LocatesInsideOnEdgesAndOutside) {
   EXPECT_EQ(locator.locate(Vec2(1.0, 1.0), 0), 0u);
   EXPECT_EQ(locator.locate(Vec2(1.0 + 1e-12, 0.5), 0), 0u);  // within the tolerance
   EXPECT_EQ(locator.locate(Vec2(2.0, 1.0), 0), 1u);          // outer corner
-  EXPECT_EQ(locator.locate(Vec2(2.0 + 1e-6, 0.5), 0), no_cell);
-  EXPECT_EQ(locator.locate(Vec2(-0.5, 0.5), 0), no_cell);
-  EXPECT_EQ(locator.locate(Vec2(0.5, 0.5), 2), no_cell);  // no such level
+  EXPECT_EQ(locator.locate(Vec2(2.0 + 1e-6, 0.5), 0), kNoCell);
+  EXPECT_EQ(locator.locate(Vec2(-0.5, 0.5), 0), kNoCell);
+  EXPECT_EQ(locator.locate(Vec2(0.5, 0.5), 2), kNoCell);  // no such level
   EXPECT_TRUE(locator.contains(1, Vec2(1.0, 0.0)));
   EXPECT_FALSE(locator.contains(1, Vec2(0.999, 0.5)));
 }
@@ -114,7 +114,7 @@ TEST(CellLocatorHandMade, PicksTheLevelNearestInHeight) {
   EXPECT_EQ(locator.locate(Vec3(0.5, 0.5, 1.4)), 0u);
   EXPECT_EQ(locator.locate(Vec3(0.5, 0.5, 1.6)), 2u);
   EXPECT_EQ(locator.locate(Vec3(1.5, 0.5, 9.0)), 3u);
-  EXPECT_EQ(locator.locate(Vec3(5.0, 0.5, 0.0)), no_cell);
+  EXPECT_EQ(locator.locate(Vec3(5.0, 0.5, 0.0)), kNoCell);
 }
 
 TEST(CellLocatorHandMade, LocateFromWalksPortalsAndFallsBackAtWalls) {
@@ -124,7 +124,7 @@ TEST(CellLocatorHandMade, LocateFromWalksPortalsAndFallsBackAtWalls) {
   EXPECT_EQ(through_portal.locate_from(Vec2(0.5, 0.5), 1), 0u);
   EXPECT_EQ(through_portal.locate_from(Vec2(1.0, 0.5), 1), 0u);  // tie: as locate
   EXPECT_EQ(through_portal.locate_from(Vec2(1.5, 0.5), 2), 3u);  // stays on the hint's level
-  EXPECT_EQ(through_portal.locate_from(Vec2(3.0, 0.5), 0), no_cell);
+  EXPECT_EQ(through_portal.locate_from(Vec2(3.0, 0.5), 0), kNoCell);
   EXPECT_EQ(through_wall.locate_from(Vec2(1.5, 0.5), 0), 1u);  // the wall sends it to the grid
 }
 
@@ -268,7 +268,7 @@ class BruteForce {
       bounds_.push_back(polygon.bounds());
       polygons_.push_back(std::move(polygon));
       for (std::size_t i = 0; i < cell.vertices.size(); ++i) {
-        if (cell.edge_portal[i] != CellMesh::no_portal) continue;
+        if (cell.edge_portal[i] != CellMesh::kNoPortal) continue;
         if (walls_.size() <= cell.level) walls_.resize(cell.level + std::size_t{1});
         walls_[cell.level].push_back(polygons_.back().edge(i));
       }
@@ -281,7 +281,7 @@ class BruteForce {
       if (mesh_.cells[c].level != level || !bounds_[c].contains(p)) continue;
       if (locate_in_polygon(polygons_[c], p) != PolygonSide::outside) return c;
     }
-    return no_cell;
+    return kNoCell;
   }
 
   struct Ray {
@@ -291,7 +291,7 @@ class BruteForce {
   };
   Ray cast(const Vec2& p, const Vec2& q, std::uint32_t level) const {
     Ray ray;
-    ray.clear = locate(q, level) != no_cell;
+    ray.clear = locate(q, level) != kNoCell;
     const Segment2 pq{p, q};
     Aabb2 box;
     box.add(p);
@@ -358,7 +358,7 @@ TEST_P(CellLocatorModel, LocateFindsTheSampledCell) {
     const std::uint32_t found = locator.locate(p, level);
     if (found != cell) {
       // Only acceptable on a shared edge, where both cells hold the point.
-      const bool shared = found != no_cell && locator.contains(found, p) && locator.contains(cell, p);
+      const bool shared = found != kNoCell && locator.contains(found, p) && locator.contains(cell, p);
       (shared ? on_shared_edge : wrong) += 1;
     }
     const double z = n.cells.level_heights[level] + 0.5;
@@ -380,7 +380,7 @@ TEST_P(CellLocatorModel, LocateFromANeighbourOrTheSameCellAgreesWithLocate) {
     disagreements += locator.locate_from(p, cell) != expected;
     const auto& ports = n.cells.cells[cell].edge_portal;
     const std::int32_t portal = ports[rng.below(ports.size())];
-    if (portal != CellMesh::no_portal) {
+    if (portal != CellMesh::kNoPortal) {
       const auto& sides = n.cells.portals[static_cast<std::size_t>(portal)].cells;
       disagreements += locator.locate_from(p, sides[0] == cell ? sides[1] : sides[0]) != expected;
       ++neighbours_tried;
@@ -423,7 +423,7 @@ TEST(CellLocatorBaked, PointsOutsideTheNavigableAreaAgreeWithBruteForce) {
     const auto level = static_cast<std::uint32_t>(rng.below(levels));
     const std::uint32_t expected = brute.locate(p, level);
     disagreements += locator.locate(p, level) != expected;
-    (expected == no_cell ? outside : inside) += 1;
+    (expected == kNoCell ? outside : inside) += 1;
   }
   EXPECT_EQ(disagreements, 0);
   // Both answers must be common for the test to mean something.
@@ -483,9 +483,9 @@ TEST(CellLocatorBaked, OtherModelsLocateTheirSamples) {
     for (int i = 0; i < 2'000; ++i) {
       const auto [p, cell] = test::random_cell_point(n, rng);
       const std::uint32_t found = locator.locate(p, n.cells.cells[cell].level);
-      wrong += found != cell && !(found != no_cell && locator.contains(found, p) && locator.contains(cell, p));
+      wrong += found != cell && !(found != kNoCell && locator.contains(found, p) && locator.contains(cell, p));
       const RayCast r = locator.cast_ray(cell, p, within(p, 10.0, rng));
-      wrong += r.end_cell == no_cell;
+      wrong += r.end_cell == kNoCell;
     }
     EXPECT_EQ(wrong, 0) << model;
   }
@@ -528,7 +528,7 @@ TEST(CellLocatorBaked, LocateFromIsFasterThanTheGridNearTheHint) {
     const auto [p, cell] = test::random_cell_point(n, rng);
     const Vec2 moved = within(p, 0.5, rng);
     const std::uint32_t level = n.cells.cells[cell].level;
-    if (locator.locate(moved, level) != no_cell) moves.push_back({moved, cell, level});
+    if (locator.locate(moved, level) != kNoCell) moves.push_back({moved, cell, level});
   }
   using Clock = std::chrono::steady_clock;
   std::uint64_t grid_sum = 0, walk_sum = 0;

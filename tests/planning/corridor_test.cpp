@@ -25,7 +25,7 @@
 namespace throng::planning {
 namespace {
 
-constexpr double radius = 0.25;
+constexpr double kRadius = 0.25;
 
 // ---------------------------------------------------------------------------
 // Geometry helpers.
@@ -110,14 +110,14 @@ Corridor straight(const Vec2& start, const Vec2& goal) {
   for (double x : {2.0, 4.0, 6.0, 8.0}) portals.push_back({Vec2(x, 2), Vec2(x, 0)});
   return make(start, goal, portals);
 }
-const std::vector<Segment2> straight_walls = outline({{0, 0}, {10, 0}, {10, 2}, {0, 2}});
+const std::vector<Segment2> kStraightWalls = outline({{0, 0}, {10, 0}, {10, 2}, {0, 2}});
 
 // An L: 2 m wide along +x, then turning left (+y) at x in [8, 10]; inner
 // corner (8, 2).
 Corridor l_turn(const Vec2& start, const Vec2& goal) {
   return make(start, goal, {{Vec2(8, 2), Vec2(8, 0)}, {Vec2(8, 2), Vec2(10, 2)}});
 }
-const std::vector<Segment2> l_walls = outline({{0, 0}, {10, 0}, {10, 10}, {8, 10}, {8, 2}, {0, 2}});
+const std::vector<Segment2> kLWalls = outline({{0, 0}, {10, 0}, {10, 10}, {8, 10}, {8, 2}, {0, 2}});
 
 // A zig-zag: vertical portals 1.5 m tall at x = 2, 4, 6, 8 alternating low
 // and high, joined by parallelogram cells.
@@ -129,7 +129,7 @@ Corridor zig_zag() {
   }
   return make({1, 0.75}, {9, 3.75}, portals);
 }
-const std::vector<Segment2> zig_zag_walls = outline(
+const std::vector<Segment2> kZigZagWalls = outline(
     {{0, 0}, {2, 0}, {4, 3}, {6, 0}, {8, 3}, {10, 3}, {10, 4.5}, {8, 4.5}, {6, 1.5}, {4, 4.5}, {2, 1.5}, {0, 1.5}});
 
 TEST(MakeCorridor, OrientsPortalsAsTheWalkerSeesThem) {
@@ -165,7 +165,7 @@ navmesh::NavMesh side_portal_mesh() {
   navmesh::NavMesh n;
   n.cells.vertices = {{0, 0}, {4, 0}, {4, 2}, {2, 2}, {0, 2}, {8, 0}, {8, 2}, {2, 4}, {0, 4}};
   n.cells.cells.resize(3);
-  constexpr std::int32_t wall = navmesh::CellMesh::no_portal;
+  constexpr std::int32_t wall = navmesh::CellMesh::kNoPortal;
   n.cells.cells[0].vertices = {0, 1, 2, 3, 4};
   n.cells.cells[0].edge_portal = {wall, 0, wall, 1, wall};
   n.cells.cells[1].vertices = {1, 5, 6, 2};
@@ -176,7 +176,7 @@ navmesh::NavMesh side_portal_mesh() {
   n.cells.portals.push_back({3, 4, {0, 2}, 2.0});
   return n;
 }
-const std::vector<Segment2> side_portal_walls = outline({{0, 0}, {8, 0}, {8, 2}, {2, 2}, {2, 4}, {0, 4}});
+const std::vector<Segment2> kSidePortalWalls = outline({{0, 0}, {8, 0}, {8, 2}, {2, 2}, {2, 4}, {0, 4}});
 
 double nearest_to(const std::vector<Vec2>& line, const Vec2& q) {
   double nearest = std::numeric_limits<double>::infinity();
@@ -204,20 +204,20 @@ TEST(StringPull, WrapsAGoalCellWallEndNextToASidePortal) {
   // Without the cell's corners the straight line passes 0.17 m under (2,2).
   Corridor blind = c;
   blind.start_corners.clear(), blind.goal_corners.clear();
-  EXPECT_LT(nearest_to(string_pull(blind, radius), wall_end), 0.2);
-  const auto line = string_pull(c, radius);
+  EXPECT_LT(nearest_to(string_pull(blind, kRadius), wall_end), 0.2);
+  const auto line = string_pull(c, kRadius);
   EXPECT_EQ(line.front(), c.start);
   EXPECT_EQ(line.back(), c.goal);
-  EXPECT_GE(nearest_to(line, wall_end), radius - 1e-9);
-  EXPECT_LE(nearest_to(line, wall_end), radius + 1e-3);
-  EXPECT_GE(min_clearance(line, side_portal_walls), radius - 1e-9);
-  EXPECT_FALSE(crosses_any(line, side_portal_walls));
+  EXPECT_GE(nearest_to(line, wall_end), kRadius - 1e-9);
+  EXPECT_LE(nearest_to(line, wall_end), kRadius + 1e-3);
+  EXPECT_GE(min_clearance(line, kSidePortalWalls), kRadius - 1e-9);
+  EXPECT_FALSE(crosses_any(line, kSidePortalWalls));
   EXPECT_EQ(portal_order_error(line, c), "");
   // Walked backwards the same corner belongs to the start cell.
   const Corridor back = make_corridor(n, PathResult{true, {0, 1}, {0}, {{1, 1.9}, {7, 1.5}}, 6, 0});
-  const auto back_line = string_pull(back, radius);
-  EXPECT_GE(nearest_to(back_line, wall_end), radius - 1e-9);
-  EXPECT_GE(min_clearance(back_line, side_portal_walls), radius - 1e-9);
+  const auto back_line = string_pull(back, kRadius);
+  EXPECT_GE(nearest_to(back_line, wall_end), kRadius - 1e-9);
+  EXPECT_GE(min_clearance(back_line, kSidePortalWalls), kRadius - 1e-9);
   EXPECT_EQ(portal_order_error(back_line, back), "");
   EXPECT_NEAR(polyline_length(back_line), polyline_length(line), 1e-9);
 }
@@ -227,15 +227,15 @@ TEST(StringPull, IgnoresACellCornerNearerThanTheRadiusToTheGoal) {
   // corner must not pull the path onto itself.
   const navmesh::NavMesh n = side_portal_mesh();
   const Corridor c = make_corridor(n, PathResult{true, {1, 0}, {0}, {{7, 1.5}, {1.9, 1.9}}, 6, 0});
-  const auto line = string_pull(c, radius);
+  const auto line = string_pull(c, kRadius);
   ASSERT_EQ(line.size(), 2u);
   EXPECT_EQ(line[1], c.goal);
-  EXPECT_FALSE(crosses_any(line, side_portal_walls));
+  EXPECT_FALSE(crosses_any(line, kSidePortalWalls));
 }
 
 TEST(StringPull, StraightCorridorIsAStraightLine) {
   const Corridor c = straight({0.5, 0.7}, {9.5, 1.3});
-  const auto line = string_pull(c, radius);
+  const auto line = string_pull(c, kRadius);
   ASSERT_EQ(line.size(), 2u);
   EXPECT_EQ(line.front(), c.start);
   EXPECT_EQ(line.back(), c.goal);
@@ -244,15 +244,15 @@ TEST(StringPull, StraightCorridorIsAStraightLine) {
 
 TEST(StringPull, LTurnHugsTheInnerCornerAtTheRadius) {
   const Corridor c = l_turn({1, 1}, {9, 9});
-  const auto line = string_pull(c, radius);
+  const auto line = string_pull(c, kRadius);
   const Vec2 corner(8, 2);
   double nearest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < line.size(); ++i)
     nearest = std::min(nearest, point_segment_distance(corner, {line[i - 1], line[i]}));
-  EXPECT_GE(nearest, radius - 1e-9);
-  EXPECT_LE(nearest, radius + 1e-3);
-  EXPECT_GE(min_clearance(line, l_walls), radius - 1e-9);
-  EXPECT_FALSE(crosses_any(line, l_walls));
+  EXPECT_GE(nearest, kRadius - 1e-9);
+  EXPECT_LE(nearest, kRadius + 1e-3);
+  EXPECT_GE(min_clearance(line, kLWalls), kRadius - 1e-9);
+  EXPECT_FALSE(crosses_any(line, kLWalls));
   EXPECT_EQ(portal_order_error(line, c), "");
   // Tangent from the start, arc of radius r around the corner, tangent to
   // the goal; the circumscribed arc polygon adds well under a millimetre.
@@ -260,18 +260,19 @@ TEST(StringPull, LTurnHugsTheInnerCornerAtTheRadius) {
   const Vec2 s = c.start - corner, g = c.goal - corner;
   double wrap = std::atan2(g.y(), g.x()) - std::atan2(s.y(), s.x());  // counter-clockwise, through the free side
   if (wrap < 0) wrap += 2 * std::numbers::pi;
-  const double sweep = wrap - std::acos(radius / ds) - std::acos(radius / dg);
-  const double exact = std::sqrt(ds * ds - radius * radius) + std::sqrt(dg * dg - radius * radius) + radius * sweep;
+  const double sweep = wrap - std::acos(kRadius / ds) - std::acos(kRadius / dg);
+  const double exact =
+      std::sqrt(ds * ds - kRadius * kRadius) + std::sqrt(dg * dg - kRadius * kRadius) + kRadius * sweep;
   EXPECT_NEAR(polyline_length(line), exact, 1e-3);
   EXPECT_GE(polyline_length(line), exact - 1e-9);
 }
 
 TEST(StringPull, ZigZagKeepsTheRadiusAndCrossesInOrder) {
   const Corridor c = zig_zag();
-  const auto line = string_pull(c, radius);
+  const auto line = string_pull(c, kRadius);
   EXPECT_GT(line.size(), 4u);  // it has to bend at the four inner corners
-  EXPECT_FALSE(crosses_any(line, zig_zag_walls));
-  EXPECT_GE(min_clearance(line, zig_zag_walls), radius - 1e-6);
+  EXPECT_FALSE(crosses_any(line, kZigZagWalls));
+  EXPECT_GE(min_clearance(line, kZigZagWalls), kRadius - 1e-6);
   EXPECT_EQ(portal_order_error(line, c), "");
   EXPECT_LE(polyline_length(line), midpoint_length(c));
   EXPECT_GE(polyline_length(line), (c.goal - c.start).norm());
@@ -282,19 +283,19 @@ TEST(StringPull, ZigZagKeepsTheRadiusAndCrossesInOrder) {
 TEST(StringPull, NarrowPortalIsPassedAtItsMiddle) {
   // Width 0.4 < 2·0.25 at x = 5.
   const Corridor c = make({1, 0.4}, {9, 1.6}, {{Vec2(5, 1.2), Vec2(5, 0.8)}});
-  const auto line = string_pull(c, radius);
+  const auto line = string_pull(c, kRadius);
   ASSERT_EQ(line.size(), 3u);
   EXPECT_NEAR((line[1] - Vec2(5, 1)).norm(), 0, 1e-12);
 }
 
 TEST(StringPull, StartEqualsGoalAndEmptyCorridor) {
   const Vec2 p(3, 4);
-  const auto same = string_pull(Corridor{p, p, {}}, radius);
+  const auto same = string_pull(Corridor{p, p, {}}, kRadius);
   ASSERT_FALSE(same.empty());
   EXPECT_EQ(same.front(), p);
   EXPECT_EQ(same.back(), p);
   EXPECT_EQ(polyline_length(same), 0);
-  const auto direct = string_pull(Corridor{p, {7, 1}, {}}, radius);
+  const auto direct = string_pull(Corridor{p, {7, 1}, {}}, kRadius);
   ASSERT_EQ(direct.size(), 2u);
   EXPECT_EQ(direct[0], p);
   EXPECT_EQ(direct[1], Vec2(7, 1));
@@ -302,7 +303,7 @@ TEST(StringPull, StartEqualsGoalAndEmptyCorridor) {
 
 TEST(StringPull, BoundsOnHandMadeCorridors) {
   for (const Corridor& c : {straight({0.5, 0.3}, {9.5, 1.7}), l_turn({1, 1}, {9, 9}), zig_zag()}) {
-    const double length = polyline_length(string_pull(c, radius));
+    const double length = polyline_length(string_pull(c, kRadius));
     EXPECT_LE(length, midpoint_length(c) + 1e-9);
     EXPECT_GE(length, (c.goal - c.start).norm() - 1e-9);
   }
@@ -317,11 +318,11 @@ double hit_y(const Vec2& p, const Vec2& d, double x0) { return p.y() + (x0 - p.x
 TEST(VisualDirection, PointsAlongAStraightCorridor) {
   const Corridor c = straight({0.5, 1}, {9.5, 1});
   for (double threshold : {0.0, 0.05, 1.0}) {
-    const auto v = visual_direction(c, 0, c.start, radius, threshold);
+    const auto v = visual_direction(c, 0, c.start, kRadius, threshold);
     EXPECT_NEAR((v.direction - Vec2(1, 0)).norm(), 0, 1e-9) << threshold;
   }
-  EXPECT_EQ(visual_direction(c, 0, c.start, radius, 0.0).portals_seen, 4u);
-  EXPECT_EQ(visual_direction(c, 0, c.start, radius, 1.0).portals_seen, 1u);
+  EXPECT_EQ(visual_direction(c, 0, c.start, kRadius, 0.0).portals_seen, 4u);
+  EXPECT_EQ(visual_direction(c, 0, c.start, kRadius, 1.0).portals_seen, 1u);
 }
 
 TEST(VisualDirection, SmallThresholdSkimsTheCornerLargeAimsAtMiddles) {
@@ -329,24 +330,24 @@ TEST(VisualDirection, SmallThresholdSkimsTheCornerLargeAimsAtMiddles) {
   const Vec2 p(6, 0.5);
   // Both portals are visible from p (cone about 10°): a small threshold
   // keeps both and clamps towards the goal, i.e. at the shrunk inner corner.
-  const auto skim = visual_direction(c, 0, p, radius, 0.02);
+  const auto skim = visual_direction(c, 0, p, kRadius, 0.02);
   EXPECT_EQ(skim.portals_seen, 2u);
   EXPECT_NEAR((skim.direction - (Vec2(8, 1.75) - p).normalized()).norm(), 0, 1e-9);
   // A 30° threshold stops at the first portal: its bisector, near its middle.
-  const auto middle = visual_direction(c, 0, p, radius, 30 * std::numbers::pi / 180);
+  const auto middle = visual_direction(c, 0, p, kRadius, 30 * std::numbers::pi / 180);
   EXPECT_EQ(middle.portals_seen, 1u);
   EXPECT_NEAR(hit_y(p, middle.direction, 8), 1.0, 0.1);
   // From the start the second portal is hidden behind the corner.
-  const auto from_start = visual_direction(c, 0, c.start, radius, 0.0);
+  const auto from_start = visual_direction(c, 0, c.start, kRadius, 0.0);
   EXPECT_EQ(from_start.portals_seen, 1u);
   EXPECT_NEAR(hit_y(c.start, from_start.direction, 8), 1.0, 1e-9);
 }
 
 TEST(VisualDirection, AfterThePortalsHeadsForTheGoal) {
   const Corridor c = l_turn({1, 1}, {9, 9});
-  const auto v = visual_direction(c, 2, {9, 5}, radius, 0.1);
+  const auto v = visual_direction(c, 2, {9, 5}, kRadius, 0.1);
   EXPECT_NEAR((v.direction - Vec2(0, 1)).norm(), 0, 1e-12);
-  EXPECT_EQ(visual_direction(c, 2, c.goal, radius, 0.1).direction, Vec2::Zero());
+  EXPECT_EQ(visual_direction(c, 2, c.goal, kRadius, 0.1).direction, Vec2::Zero());
 }
 
 // ---------------------------------------------------------------------------
@@ -406,7 +407,7 @@ std::vector<Level> levels_of(const navmesh::CellMesh& mesh) {
   return levels;
 }
 
-// A portal a disc of `radius` can cross: some point of it, at least the
+// A portal a disc of `kRadius` can cross: some point of it, at least the
 // radius from its ends, is the radius away from every wall. (Width alone is
 // not enough: a slanted portal across a narrow passage is long.)
 std::vector<bool> passable_portals(const navmesh::CellMesh& mesh, const std::vector<Level>& levels) {
@@ -416,8 +417,8 @@ std::vector<bool> passable_portals(const navmesh::CellMesh& mesh, const std::vec
     const WallIndex& walls = levels[mesh.cells[p.cells[0]].level].walls;
     bool ok = false;
     const double width = (b - a).norm();
-    for (double s = radius; s <= width - radius && !ok; s += 0.02)
-      ok = walls.clearance(a + (b - a) * (s / width), radius + 0.01) >= radius + 0.005;
+    for (double s = kRadius; s <= width - kRadius && !ok; s += 0.02)
+      ok = walls.clearance(a + (b - a) * (s / width), kRadius + 0.01) >= kRadius + 0.005;
     passable.push_back(ok);
   }
   return passable;
@@ -487,7 +488,7 @@ std::vector<Query> random_queries(const navmesh::NavMesh& navmesh, const std::ve
     const std::uint32_t level = mesh.cells[from.cell].level;
     if (mesh.cells[to.cell].level != level) continue;
     const WallIndex& walls = levels[level].walls;
-    if (walls.clearance(from.point, 1) < radius + 0.01 || walls.clearance(to.point, 1) < radius + 0.01) continue;
+    if (walls.clearance(from.point, 1) < kRadius + 0.01 || walls.clearance(to.point, 1) < kRadius + 0.01) continue;
     auto path = find_corridor(mesh, passable, from, to);
     if (!path) continue;
     Corridor corridor = make_corridor(navmesh, *path);
@@ -532,7 +533,7 @@ LineCheck check_line(const std::vector<Vec2>& line, const Query& query, const na
   const std::uint32_t first = query.path.cells.front(), last = query.path.cells.back();
   for (std::size_t i = 1; i < line.size(); ++i) {
     const Segment2 piece{line[i - 1], line[i]};
-    for (std::uint32_t w : walls.near(piece.a, piece.b, 2 * radius)) {
+    for (std::uint32_t w : walls.near(piece.a, piece.b, 2 * kRadius)) {
       if (segments_intersect(piece, walls.wall(w))) check.crosses = true;
       const double d = segment_distance(piece, walls.wall(w));
       if (d >= std::min(check.middle, check.ends)) continue;
@@ -558,7 +559,7 @@ bool midpoints_keep_radius(const Corridor& c) {
   corners.insert(corners.end(), c.goal_corners.begin(), c.goal_corners.end());
   for (std::size_t i = 1; i < points.size(); ++i)
     for (const Vec2& corner : corners)
-      if (point_segment_distance(corner, {points[i - 1], points[i]}) < radius) return false;
+      if (point_segment_distance(corner, {points[i - 1], points[i]}) < kRadius) return false;
   return true;
 }
 
@@ -573,18 +574,18 @@ void check_model(const std::string& name) {
   std::size_t portals = 0, points = 0, long_queries = 0;
   for (std::size_t q = 0; q < queries.size(); ++q) {
     const Corridor& c = queries[q].corridor;
-    const auto line = string_pull(c, radius);
+    const auto line = string_pull(c, kRadius);
     ASSERT_GE(line.size(), 2u);
     EXPECT_EQ(line.front(), c.start);
     EXPECT_EQ(line.back(), c.goal);
     const LineCheck check = check_line(line, queries[q], navmesh.cells, levels[queries[q].level].walls);
     middle_clearance = std::min(middle_clearance, check.middle);
     end_clearance = std::min(end_clearance, check.ends);
-    if (check.ends < radius - 0.01 && too_close_at_ends++ < 3)
+    if (check.ends < kRadius - 0.01 && too_close_at_ends++ < 3)
       ADD_FAILURE() << name << " query " << q << ": clearance " << check.ends << " in the end cells from ("
                     << c.start.transpose() << ") to (" << c.goal.transpose() << "), " << c.portals.size() << " portals";
     if (check.crosses && crossings++ < 3) ADD_FAILURE() << name << " query " << q << " crosses a wall";
-    if (check.middle < radius - 0.01 && too_close++ < 3)
+    if (check.middle < kRadius - 0.01 && too_close++ < 3)
       ADD_FAILURE() << name << " query " << q << ": clearance " << check.middle << " from (" << c.start.transpose()
                     << ") to (" << c.goal.transpose() << "), " << c.portals.size() << " portals";
     const std::string order = portal_order_error(line, c);
@@ -603,13 +604,13 @@ void check_model(const std::string& name) {
   }
   EXPECT_EQ(crossings, 0u) << name;
   EXPECT_EQ(too_close, 0u) << name;
-  EXPECT_GE(middle_clearance, radius - 0.01) << name;
+  EXPECT_GE(middle_clearance, kRadius - 0.01) << name;
   EXPECT_EQ(disorder, 0u) << name;
   EXPECT_EQ(longer, 0u) << name;
   // The start and goal lie at least radius + 1 cm from every wall, so the
   // end cells' corners can be kept at the radius too.
   EXPECT_EQ(too_close_at_ends, 0u) << name;
-  EXPECT_GE(end_clearance, radius - 0.01) << name;
+  EXPECT_GE(end_clearance, kRadius - 0.01) << name;
   std::printf(
       "[ corridor ] %s: %zu queries, %.1f portals and %.1f points per path; min clearance %.5f m between "
       "the end cells, %.5f m in them (%zu paths under r - 1 cm there); length / straight %.3f; "
@@ -645,13 +646,13 @@ TEST(VisualDirectionBaked, UnitAndInsideTheFirstPortalsCone) {
     const auto k = static_cast<std::size_t>(rng.below(c.portals.size()));
     const Vec2 p = random_point_in_cell(navmesh.cells, q.path.cells[k], rng);
     const double threshold = rng.uniform(0.0, 0.6);
-    const auto v = visual_direction(c, k, p, radius, threshold);
+    const auto v = visual_direction(c, k, p, kRadius, threshold);
     ASSERT_NEAR(v.direction.norm(), 1.0, 1e-9);
     EXPECT_GE(v.portals_seen, 1u);
     // The cone towards portal k shrunk by the radius (or its middle).
     const auto& portal = c.portals[k];
     const double width = (portal.left - portal.right).norm();
-    const Vec2 inwards = (portal.right - portal.left) * (std::min(radius, width / 2) / width);
+    const Vec2 inwards = (portal.right - portal.left) * (std::min(kRadius, width / 2) / width);
     const Vec2 l = (portal.left + inwards - p).normalized(), r = (portal.right - inwards - p).normalized();
     EXPECT_GE(cross(r, v.direction), -1e-9);
     EXPECT_GE(cross(v.direction, l), -1e-9);
@@ -668,11 +669,11 @@ bool follow(const Corridor& c, const WallIndex& walls, double threshold, std::si
   constexpr double dt = 0.1, speed = 1.3, step = dt * speed;
   Vec2 p = c.start;
   std::size_t first = 0;
-  const auto budget = static_cast<std::size_t>(3 * polyline_length(string_pull(c, radius)) / step) + 200;
+  const auto budget = static_cast<std::size_t>(3 * polyline_length(string_pull(c, kRadius)) / step) + 200;
   for (std::size_t s = 0; s < budget && p != c.goal; ++s, ++steps) {
-    const auto v = visual_direction(c, first, p, radius, threshold);
+    const auto v = visual_direction(c, first, p, kRadius, threshold);
     const Vec2 next = (c.goal - p).norm() <= step ? c.goal : Vec2(p + step * v.direction);
-    for (std::uint32_t w : walls.near(p, next, radius)) {
+    for (std::uint32_t w : walls.near(p, next, kRadius)) {
       if (segments_intersect({p, next}, walls.wall(w))) return false;
       clearance = std::min(clearance, segment_distance({p, next}, walls.wall(w)));
     }

@@ -122,7 +122,7 @@ class GridBuilder {
     const auto c = static_cast<std::uint32_t>(mesh_.cells.size());
     for (const GridEdge& edge : edges) {
       cell.vertices.push_back(edge.from);
-      cell.edge_portal.push_back(edge.shared ? share(edge, c) : navmesh::CellMesh::no_portal);
+      cell.edge_portal.push_back(edge.shared ? share(edge, c) : navmesh::CellMesh::kNoPortal);
     }
     mesh_.cells.push_back(std::move(cell));
   }
@@ -348,7 +348,7 @@ TEST(FlatPlanner, TwoComponentsAreUnreachable) {
 // Two ways between the halves of a room split by a wall: along the bottom
 // row through a 0.5 m door (between (1, 0) and (2, 0)), or around through
 // the 1 m gaps of the top row. A 0.3 m agent needs 0.6 m: only the long way.
-const std::vector<std::string> door_rows{
+const std::vector<std::string> kDoorRows{
     ".....",
     "..#..",
     "..#..",
@@ -357,9 +357,9 @@ const std::vector<std::string> door_rows{
 };
 
 TEST(FlatPlanner, NarrowDoorClosesForAWideAgent) {
-  const auto navmesh = grid_navmesh(door_rows, {{1, 0, true, 0.5}});
+  const auto navmesh = grid_navmesh(kDoorRows, {{1, 0, true, 0.5}});
   FlatPlanner planner(navmesh);
-  const std::uint32_t start = grid_cell(door_rows, 0, 0), goal = grid_cell(door_rows, 4, 0);
+  const std::uint32_t start = grid_cell(kDoorRows, 0, 0), goal = grid_cell(kDoorRows, 4, 0);
   const PathResult narrow = planner.find_path(centre_request(navmesh, start, goal, 0.2));
   const PathResult wide = planner.find_path(centre_request(navmesh, start, goal, 0.3));
   ASSERT_TRUE(narrow.found);

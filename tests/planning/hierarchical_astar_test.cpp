@@ -38,7 +38,7 @@ CellPoint grid_point(const navmesh::NavMesh& navmesh, Rng& rng);
 
 namespace {
 
-constexpr double tolerance = 1e-9;
+constexpr double kTolerance = 1e-9;
 
 TEST(HierarchicalPlanner, SameCellIsTheStraightSegment) {
   const auto navmesh = grid_navmesh({"....", "...."});
@@ -78,9 +78,9 @@ TEST(HierarchicalPlanner, NarrowDoorSendsAWideAgentTheLongWay) {
     const PathResult expected = flat.find_path(request), result = hierarchical.find_path(request);
     ASSERT_TRUE(expected.found);
     ASSERT_TRUE(result.found) << "radius " << radius;
-    EXPECT_NEAR(result.roadmap_length, expected.roadmap_length, tolerance) << "radius " << radius;
+    EXPECT_NEAR(result.roadmap_length, expected.roadmap_length, kTolerance) << "radius " << radius;
     EXPECT_EQ(path_error(navmesh, request, result), "") << "radius " << radius;
-    if (radius < 0.25) EXPECT_NEAR(result.roadmap_length, 4.0, tolerance);
+    if (radius < 0.25) EXPECT_NEAR(result.roadmap_length, 4.0, kTolerance);
     else EXPECT_GT(result.roadmap_length, 8.0);
   }
   EXPECT_FALSE(hierarchical.find_path(centre_request(navmesh, start, goal, 0.51)).found);
@@ -105,7 +105,7 @@ TEST(HierarchicalPlanner, WideAgentFindsTheWideLoopAroundANarrowCorridor) {
   const PathResult expected = flat.find_path(request), result = hierarchical.find_path(request);
   ASSERT_TRUE(expected.found);
   ASSERT_TRUE(result.found);
-  EXPECT_NEAR(result.roadmap_length, expected.roadmap_length, tolerance);
+  EXPECT_NEAR(result.roadmap_length, expected.roadmap_length, kTolerance);
   EXPECT_EQ(path_error(navmesh, request, result), "");
   EXPECT_GT(result.roadmap_length, 12.0);  // up, along the top row, down
 }
@@ -149,8 +149,8 @@ TEST(HierarchicalPlanner, AgreesWithFlatOnRandomGrids) {
         continue;
       }
       ++found;
-      EXPECT_GE(result.roadmap_length, expected.roadmap_length - tolerance) << "grid " << grid << " query " << q;
-      if (result.roadmap_length <= expected.roadmap_length + tolerance) ++equal;
+      EXPECT_GE(result.roadmap_length, expected.roadmap_length - kTolerance) << "grid " << grid << " query " << q;
+      if (result.roadmap_length <= expected.roadmap_length + kTolerance) ++equal;
       EXPECT_EQ(path_error(navmesh, request, result), "") << "grid " << grid << " query " << q;
     }
   }
@@ -227,7 +227,7 @@ Comparison compare_planners(const navmesh::NavMesh& navmesh, int queries, int fl
     if (!expected.found) continue;
     if (const std::string error = path_error(navmesh, request, expected); !error.empty()) ++c.invalid;
     ++c.found;
-    if (result.roadmap_length < expected.roadmap_length - tolerance) ++c.shorter;
+    if (result.roadmap_length < expected.roadmap_length - kTolerance) ++c.shorter;
     const double ratio = expected.roadmap_length > 0 ? result.roadmap_length / expected.roadmap_length : 1.0;
     c.ratio_sum += ratio;
     c.worst_ratio = std::max(c.worst_ratio, ratio);

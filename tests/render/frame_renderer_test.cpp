@@ -196,7 +196,7 @@ TEST(CrowdRenderer, FinishedFrameHasAgentsLegendAndExit) {
   ASSERT_EQ(image.width, 480);
   const CameraView& camera = renderer.camera();
   for (const auto& s : frame.agents) {
-    const Rgba expected = viridis(1.0 / speed_scale_max);
+    const Rgba expected = viridis(1.0 / kSpeedScaleMax);
     EXPECT_LE(distance(pixel(image, *camera.project({s.x, s.y, 0})), expected), 12);
   }
   // The exit's tint over the floor: greener than the floor beside it.
@@ -227,9 +227,9 @@ TEST(CrowdRenderer, ColourModes) {
   const auto exit = agent_colours(scenario::ColourMode::exit, f, table);
   EXPECT_EQ(exit[2], category_colour(1));
   const auto stuck = agent_colours(scenario::ColourMode::stuck, f, table);
-  EXPECT_EQ(stuck[3], stuck_colour);      // declared stuck at step 5, frame at step 10
-  EXPECT_EQ(stuck[1], standing_colour);   // not moving
-  EXPECT_EQ(stuck[0], moving_colour);
+  EXPECT_EQ(stuck[3], kStuckColour);     // declared stuck at step 5, frame at step 10
+  EXPECT_EQ(stuck[1], kStandingColour);  // not moving
+  EXPECT_EQ(stuck[0], kMovingColour);
   // Three agents within a metre of each other, one alone.
   const auto density = local_densities(f);
   EXPECT_NEAR(density[0], 3 / M_PI, 1e-9);

@@ -104,7 +104,7 @@ TEST(WalkableArea, LoopsOfTheBuildingCoverItsCells) {
   EXPECT_NEAR(total, cells, 1e-6 * cells);
   // The goal's target is on the navigable area, inside the exit marker.
   ASSERT_EQ(world->goals.size(), 1u);
-  EXPECT_NE(world->goals[0].cell, planning::no_cell);
+  EXPECT_NE(world->goals[0].cell, planning::kNoCell);
   EXPECT_TRUE(in_area(world->goals[0].area, world->goals[0].target));
   // The same world again comes from the cache.
   const auto again = prepare_world(scene, options);

@@ -33,14 +33,14 @@ namespace throng::assetgen {
 
 namespace {
 
-constexpr double city_size = 1300.0;
-constexpr double border = 8.0;             // open ring along the edge of the ground
-constexpr double max_lot_area = 480.0;     // lots are split until about this size
-constexpr double max_courtyard_lot = 2200.0;
-constexpr double min_lot_side = 9.0;       // no cut leaves a lot thinner than this
-constexpr double min_piece_area = 120.0;   // smaller leftovers of blocks stay open
-constexpr double min_footprint_area = 50.0;
-constexpr double passage_width = 4.0;      // courtyard gateway to the street
+constexpr double kCitySize = 1300.0;
+constexpr double kBorder = 8.0;        // open ring along the edge of the ground
+constexpr double kMaxLotArea = 480.0;  // lots are split until about this size
+constexpr double kMaxCourtyardLot = 2200.0;
+constexpr double kMinLotSide = 9.0;      // no cut leaves a lot thinner than this
+constexpr double kMinPieceArea = 120.0;  // smaller leftovers of blocks stay open
+constexpr double kMinFootprintArea = 50.0;
+constexpr double kPassageWidth = 4.0;  // courtyard gateway to the street
 
 // ---------------------------------------------------------------- 2D vectors
 
@@ -250,30 +250,30 @@ struct StreetGrid {
   std::size_t rows() const { return y_widths.size() - 1; }
 };
 
-// Centrelines from 0 to city_size, irregularly spaced.
+// Centrelines from 0 to kCitySize, irregularly spaced.
 std::vector<double> street_lines(Random& random) {
   std::vector<double> spacings;
   double total = 0;
-  while (total < city_size - 60.0) {
+  while (total < kCitySize - 60.0) {
     spacings.push_back(random.uniform(62.0, 118.0));
     total += spacings.back();
   }
   std::vector<double> lines{0.0};
   double at = 0;
   for (double s : spacings) {
-    at += s * city_size / total;
+    at += s * kCitySize / total;
     lines.push_back(at);
   }
-  lines.back() = city_size;  // exact, whatever the rounding
+  lines.back() = kCitySize;  // exact, whatever the rounding
   return lines;
 }
 
-// The border streets lie half off the ground, leaving `border` metres on it.
+// The border streets lie half off the ground, leaving `kBorder` metres on it.
 std::vector<double> street_widths(std::size_t count, Random& random) {
   std::vector<double> widths(count);
   for (std::size_t i = 0; i < count; ++i) {
     if (i == 0 || i + 1 == count)
-      widths[i] = 2 * border;
+      widths[i] = 2 * kBorder;
     else
       widths[i] = random.chance(0.25) ? random.uniform(16.0, 25.0) : random.uniform(8.0, 14.0);
   }
@@ -363,7 +363,7 @@ std::vector<Merge> choose_merges(const StreetGrid& grid, Random& random) {
 // a little smaller than the two cells, never closer to a street.
 std::vector<Polygon> grid_blocks(const StreetGrid& grid, Random& random) {
   const std::vector<Merge> merges = choose_merges(grid, random);
-  const Polygon ground = rectangle({0, 0}, {city_size, city_size}, Edge::street);
+  const Polygon ground = rectangle({0, 0}, {kCitySize, kCitySize}, Edge::street);
   std::vector<Polygon> blocks;
   for (std::size_t i = 0; i < grid.columns(); ++i)
     for (std::size_t j = 0; j < grid.rows(); ++j) {
@@ -423,7 +423,7 @@ std::vector<Plaza> choose_plazas(const StreetGrid& grid, P2 hub, Random& random)
     const auto i = static_cast<std::size_t>(random.integer(1, static_cast<int>(grid.columns()) - 1));
     const auto j = static_cast<std::size_t>(random.integer(1, static_cast<int>(grid.rows()) - 1));
     const P2 c = grid.nodes[i][j];
-    if (std::min({c.x, c.y, city_size - c.x, city_size - c.y}) < 150.0) continue;
+    if (std::min({c.x, c.y, kCitySize - c.x, kCitySize - c.y}) < 150.0) continue;
     const bool crowded = std::any_of(plazas.begin(), plazas.end(),
                                      [&](const Plaza& p) { return length(plaza_centre(p) - c) < 280.0; });
     if (crowded) continue;
@@ -452,7 +452,7 @@ std::vector<Avenue> choose_avenues(P2 hub, const std::vector<Plaza>& plazas, Ran
 }
 
 void keep_if_sturdy(Polygon piece, std::vector<Polygon>& out) {
-  if (is_sturdy(piece, min_piece_area, 3.0)) out.push_back(std::move(piece));
+  if (is_sturdy(piece, kMinPieceArea, 3.0)) out.push_back(std::move(piece));
 }
 
 std::vector<Polygon> cut_avenue(const std::vector<Polygon>& blocks, const Avenue& avenue) {
@@ -591,7 +591,7 @@ void split_off_frontage(Splitting& s, const Polygon& piece, std::size_t edge) {
 // pieces get wider lanes. Some large lots are kept for courtyard buildings.
 // `frame` fixes the cutting directions once a piece faces an avenue.
 void subdivide(Splitting& s, const Polygon& piece, std::optional<P2> frame) {
-  if (piece.empty() || area(piece) < min_footprint_area) return;  // leftovers stay open
+  if (piece.empty() || area(piece) < kMinFootprintArea) return;  // leftovers stay open
   const P2 along = frame.value_or(main_direction(piece));
   if (!frame) {
     const int slanted = slanted_front(piece, along);
@@ -606,18 +606,18 @@ void subdivide(Splitting& s, const Polygon& piece, std::optional<P2> frame) {
   const P2 axis = cut_along ? along : across;
   const Extent e = cut_along ? e_along : e_across;
   const double size = area(piece);
-  const bool small = size <= max_lot_area * s.random.uniform(0.7, 1.4);
+  const bool small = size <= kMaxLotArea * s.random.uniform(0.7, 1.4);
   const bool rectangular = size >= 0.85 * e_along.size() * e_across.size();
-  const bool courtyard_lot = rectangular && size < max_courtyard_lot &&
+  const bool courtyard_lot = rectangular && size < kMaxCourtyardLot &&
                              std::min(e_along.size(), e_across.size()) >= 31.0 && s.random.chance(0.3);
-  if (small || courtyard_lot || e.size() < 2 * min_lot_side + 3.0) {
+  if (small || courtyard_lot || e.size() < 2 * kMinLotSide + 3.0) {
     if (small && s.random.chance(s.style.terrace_chance) && split_into_row(piece, s.random, s.lots)) return;
     s.lots.push_back(piece);
     return;
   }
   const double gap = e.size() > 90.0 ? s.random.uniform(4.0, 6.0) : s.random.uniform(2.2, 3.5);
-  const double cut = std::clamp(e.lo + e.size() * s.random.uniform(0.38, 0.62), e.lo + min_lot_side + gap / 2,
-                                e.hi - min_lot_side - gap / 2);
+  const double cut = std::clamp(e.lo + e.size() * s.random.uniform(0.38, 0.62), e.lo + kMinLotSide + gap / 2,
+                                e.hi - kMinLotSide - gap / 2);
   subdivide(s, clip(piece, {axis * -1.0, -(cut - gap / 2)}, Edge::alley), frame);
   subdivide(s, clip(piece, {axis, cut + gap / 2}, Edge::alley), frame);
 }
@@ -698,9 +698,9 @@ std::vector<Outline> courtyard(double width, double depth, Random& random) {
   std::vector<Outline> parts{local_rect(0, depth - t, width, depth), local_rect(0, t, t, depth - t),
                              local_rect(width - t, t, width, depth - t)};
   if (random.chance(0.5)) {
-    const double gate = random.uniform(t + 1.0, width - t - 1.0 - passage_width);
+    const double gate = random.uniform(t + 1.0, width - t - 1.0 - kPassageWidth);
     parts.push_back(local_rect(0, 0, gate, t));
-    parts.push_back(local_rect(gate + passage_width, 0, width, t));
+    parts.push_back(local_rect(gate + kPassageWidth, 0, width, t));
   } else {
     parts.push_back(local_rect(0, 0, width, t));
   }
@@ -843,7 +843,7 @@ bool build_on_lot(ModelBuilder& model, const Polygon& lot, const BlockStyle& sty
   Polygon footprint = inset(lot, setbacks);
   // Trimming a terraced house could leave a wedge-shaped gap at its neighbour.
   if (!terraced) footprint = trim_sharp_corners(std::move(footprint));
-  if (!is_sturdy(footprint, min_footprint_area, 2.0)) return false;
+  if (!is_sturdy(footprint, kMinFootprintArea, 2.0)) return false;
 
   const double centrality = std::clamp(1.0 - length(centroid(footprint) - city.hub) / 700.0, 0.0, 1.0);
   const bool tower =
@@ -868,12 +868,12 @@ Palette make_palette(ModelBuilder& model) {
 void generate_city(ModelBuilder& model, Random& random) {
   const Palette palette = make_palette(model);
   model.begin_object("ground", palette.ground);
-  model.box({0, 0, -0.5}, {city_size, city_size, 0});
+  model.box({0, 0, -0.5}, {kCitySize, kCitySize, 0});
 
   const StreetGrid grid = make_street_grid(random);
   std::vector<Polygon> blocks = grid_blocks(grid, random);
   const P2 hub = nearest_crossing(
-      grid, {city_size / 2 + random.uniform(-100.0, 100.0), city_size / 2 + random.uniform(-100.0, 100.0)});
+      grid, {kCitySize / 2 + random.uniform(-100.0, 100.0), kCitySize / 2 + random.uniform(-100.0, 100.0)});
   const std::vector<Plaza> plazas = choose_plazas(grid, hub, random);
   for (const Avenue& avenue : choose_avenues(hub, plazas, random)) blocks = cut_avenue(blocks, avenue);
   for (const Plaza& plaza : plazas) blocks = cut_plaza(blocks, plaza);

@@ -38,7 +38,7 @@ AgentId AgentState::add(const AgentParams& p) {
 void AgentState::remove_slot(std::size_t slot) {
   if (slot >= size()) throw std::out_of_range("remove_slot: no agent in slot " + std::to_string(slot));
   const std::size_t last = size() - 1;
-  slot_by_id_[id[slot].value] = npos;
+  slot_by_id_[id[slot].value] = kNpos;
   if (slot != last) slot_by_id_[id[last].value] = slot;
   auto move_last = [&](auto& v) {
     v[slot] = v[last];
@@ -50,7 +50,7 @@ void AgentState::remove_slot(std::size_t slot) {
 }
 
 std::size_t AgentState::slot_of(AgentId agent) const {
-  return agent.value < slot_by_id_.size() ? slot_by_id_[agent.value] : npos;
+  return agent.value < slot_by_id_.size() ? slot_by_id_[agent.value] : kNpos;
 }
 
 }  // namespace throng::crowd

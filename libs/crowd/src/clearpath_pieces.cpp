@@ -1,5 +1,5 @@
 // The forbidden velocity regions of ClearPath (Guy et al. 2009, §3.2),
-// in the notation of DESIGN.md §6.
+// in the notation of docs/avoidance.md ("ClearPath as built").
 
 #include "clearpath_detail.hpp"
 

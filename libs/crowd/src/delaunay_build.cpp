@@ -74,7 +74,7 @@ void export_triangles(Delaunay& dt, Mesh& mesh) {
       const std::size_t corner = std::size_t{3} * f->info() + static_cast<std::size_t>(i);
       mesh.corner_vertex[corner] = f->vertex(i)->info();
       const Delaunay::Face_handle n = f->neighbor(i);
-      mesh.opposite[corner] = dt.is_infinite(n) ? no_index : 3 * n->info() + static_cast<std::uint32_t>(n->index(f));
+      mesh.opposite[corner] = dt.is_infinite(n) ? kNoIndex : 3 * n->info() + static_cast<std::uint32_t>(n->index(f));
     }
   }
 }
@@ -99,7 +99,7 @@ void build_delaunay(std::span<const Point> frame, std::span<const double> x, std
   mesh.points.reserve(frame.size() + points.size());
   for (const Point& p : frame) insert_point(dt, to_cgal(p), hint, mesh);
 
-  slot_vertex.assign(x.size(), no_index);
+  slot_vertex.assign(x.size(), kNoIndex);
   for (const std::size_t i : spatial_order(points)) slot_vertex[slots[i]] = insert_point(dt, points[i], hint, mesh);
   export_triangles(dt, mesh);
 }

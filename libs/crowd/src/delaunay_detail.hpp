@@ -9,10 +9,10 @@
 
 namespace throng::crowd::detail {
 
-inline constexpr std::uint32_t no_index = std::numeric_limits<std::uint32_t>::max();
+inline constexpr std::uint32_t kNoIndex = std::numeric_limits<std::uint32_t>::max();
 // Static points far outside the agents, so every agent is strictly inside the
 // hull and no infinite vertex is needed. They are vertices 0 .. 3.
-inline constexpr std::uint32_t frame_vertex_count = 4;
+inline constexpr std::uint32_t kFrameVertexCount = 4;
 
 struct Point {
   double x = 0;
@@ -22,7 +22,7 @@ struct Point {
 
 // Corner table: corner 3t + i is vertex i of triangle t, counter-clockwise.
 // opposite[c] is the corner of the neighbouring triangle facing the edge
-// across from corner c, or no_index on the frame's hull.
+// across from corner c, or kNoIndex on the frame's hull.
 struct Mesh {
   std::vector<Point> points;  // frame vertices first, then one per distinct agent position
   std::vector<std::uint32_t> corner_vertex;
@@ -31,7 +31,7 @@ struct Mesh {
 
 // Delaunay triangulation (CGAL, spatially sorted insertion) of the frame
 // points and the finite agent positions. slot_vertex[s] is the vertex of
-// agent s, no_index when its position is not finite; agents at the same
+// agent s, kNoIndex when its position is not finite; agents at the same
 // point share one vertex.
 void build_delaunay(std::span<const Point> frame, std::span<const double> x, std::span<const double> y, Mesh& mesh,
                     std::vector<std::uint32_t>& slot_vertex);

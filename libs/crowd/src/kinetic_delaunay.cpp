@@ -21,9 +21,9 @@ namespace throng::crowd {
 
 namespace {
 
-using detail::frame_vertex_count;
+using detail::kFrameVertexCount;
+using detail::kNoIndex;
 using detail::Mesh;
-using detail::no_index;
 using detail::Point;
 
 // Shewchuk's first-stage error bounds ("Adaptive Precision Floating-Point
@@ -93,7 +93,7 @@ int incircle(const Point& a, const Point& b, const Point& c, const Point& d) {
 
 std::uint32_t next(std::uint32_t corner) { return corner % 3 == 2 ? corner - 2 : corner + 1; }
 std::uint32_t prev(std::uint32_t corner) { return corner % 3 == 0 ? corner + 2 : corner - 1; }
-bool is_agent_vertex(std::uint32_t v) { return v >= frame_vertex_count; }
+bool is_agent_vertex(std::uint32_t v) { return v >= kFrameVertexCount; }
 bool is_finite(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
 
 // Indices i < n for which selected(i) holds, in increasing order, tested in parallel.
@@ -204,7 +204,7 @@ struct MeshView {
   const std::uint32_t* vertex_corner;
   const std::uint32_t* slot_vertex;
   const std::uint32_t* slot_begin;  // slots of vertex v: slots[slot_begin[v] .. slot_begin[v + 1])
-  const std::uint32_t* slots;       // no_index: an agent removed since the last rebuild
+  const std::uint32_t* slots;       // kNoIndex: an agent removed since the last rebuild
   const std::uint32_t* live;        // per vertex: how many of its slots are not removed
 
   bool is_hole(std::uint32_t v) const { return live[v] == 0; }
@@ -229,7 +229,7 @@ struct MeshView {
     if (squared > max_squared) return;
     const auto bits = std::bit_cast<std::uint64_t>(squared);
     for (std::uint32_t i = slot_begin[w]; i < slot_begin[w + 1]; ++i)
-      if (slots[i] != no_index) candidates.push_back({bits, slots[i]});
+      if (slots[i] != kNoIndex) candidates.push_back({bits, slots[i]});
   }
 
   // Visits the live agent vertices around live vertex v, looking through
@@ -295,10 +295,10 @@ void append_vertex_neighbours(const MeshView mesh, std::uint32_t v, std::size_t 
 void append_slot_neighbours(const MeshView mesh, std::uint32_t slot, const NeighbourQuery& query, const Rows& near,
                             std::vector<std::uint32_t>& out) {
   const std::uint32_t v = mesh.slot_vertex[slot];
-  if (v == no_index) return;
+  if (v == kNoIndex) return;
   std::size_t room = query.max_neighbours;
   for (std::uint32_t i = mesh.slot_begin[v]; i < mesh.slot_begin[v + 1] && room > 0; ++i) {
-    if (mesh.slots[i] == slot || mesh.slots[i] == no_index) continue;
+    if (mesh.slots[i] == slot || mesh.slots[i] == kNoIndex) continue;
     out.push_back(mesh.slots[i]);
     --room;
   }
@@ -311,7 +311,7 @@ void append_slot_neighbours(const MeshView mesh, std::uint32_t slot, const Neigh
 struct KineticDelaunay::Impl {
   Mesh mesh;                                     // mesh.points are the current vertex positions
   std::vector<std::uint32_t> vertex_corner;      // one corner of each vertex
-  std::vector<std::uint32_t> slot_vertex;        // no_index for agents left out
+  std::vector<std::uint32_t> slot_vertex;        // kNoIndex for agents left out
   std::vector<std::uint32_t> vertex_slot_begin;  // slots of vertex v: vertex_slots[begin[v] .. begin[v + 1])
   std::vector<std::uint32_t> vertex_slots;       // the first live one is the vertex's owner
   std::vector<std::uint32_t> vertex_live;        // per vertex: slots not removed since the rebuild
@@ -337,7 +337,7 @@ struct KineticDelaunay::Impl {
   // The first live slot at v (v must not be a hole).
   std::uint32_t owner(std::uint32_t v) const {
     std::uint32_t i = vertex_slot_begin[v];
-    while (vertex_slots[i] == no_index) ++i;
+    while (vertex_slots[i] == kNoIndex) ++i;
     return vertex_slots[i];
   }
   bool is_hole(std::uint32_t v) const { return vertex_live[v] == 0; }
@@ -350,7 +350,7 @@ struct KineticDelaunay::Impl {
   // strictly inside the circumcircle (cocircular points do not flip).
   bool is_illegal(std::uint32_t corner) const {
     const std::uint32_t far = mesh.opposite[corner];
-    return far != no_index &&
+    return far != kNoIndex &&
            incircle(point_at(corner), point_at(next(corner)), point_at(prev(corner)), point_at(far)) > 0;
   }
 
@@ -363,7 +363,7 @@ struct KineticDelaunay::Impl {
     do {
       visit(corner);
       const std::uint32_t across = mesh.opposite[next(corner)];
-      if (across == no_index) return;  // a frame vertex on the hull
+      if (across == kNoIndex) return;  // a frame vertex on the hull
       corner = next(across);
     } while (corner != first);
   }
@@ -418,7 +418,7 @@ void KineticDelaunay::Impl::index_slots() {
   vertex_slot_begin.assign(vertex_count() + 1, 0);
   excluded_slots.clear();
   for (std::size_t s = 0; s < agent_count(); ++s) {
-    if (slot_vertex[s] == no_index)
+    if (slot_vertex[s] == kNoIndex)
       excluded_slots.push_back(static_cast<std::uint32_t>(s));
     else
       ++vertex_slot_begin[slot_vertex[s] + 1];
@@ -427,16 +427,16 @@ void KineticDelaunay::Impl::index_slots() {
   vertex_slots.resize(vertex_slot_begin.back());
   std::vector<std::uint32_t> fill(vertex_slot_begin.begin(), vertex_slot_begin.end() - 1);
   for (std::size_t s = 0; s < agent_count(); ++s)
-    if (slot_vertex[s] != no_index) vertex_slots[fill[slot_vertex[s]]++] = static_cast<std::uint32_t>(s);
+    if (slot_vertex[s] != kNoIndex) vertex_slots[fill[slot_vertex[s]]++] = static_cast<std::uint32_t>(s);
   vertex_live.resize(vertex_count());
   for (std::size_t v = 0; v < vertex_count(); ++v) vertex_live[v] = vertex_slot_begin[v + 1] - vertex_slot_begin[v];
   // Frame vertices have no agent but are no holes.
-  for (std::uint32_t v = 0; v < frame_vertex_count && v < vertex_count(); ++v) vertex_live[v] = 1;
+  for (std::uint32_t v = 0; v < kFrameVertexCount && v < vertex_count(); ++v) vertex_live[v] = 1;
   holes = 0;
 }
 
 void KineticDelaunay::Impl::index_vertex_corners() {
-  vertex_corner.assign(vertex_count(), no_index);
+  vertex_corner.assign(vertex_count(), kNoIndex);
   for (std::size_t c = 0; c < mesh.corner_vertex.size(); ++c)
     vertex_corner[mesh.corner_vertex[c]] = static_cast<std::uint32_t>(c);
 }
@@ -460,13 +460,13 @@ bool KineticDelaunay::Impl::move_all(std::span<const double> x, std::span<const 
   for (const std::uint32_t s : excluded_slots)
     if (is_finite(x[s], y[s])) return false;
   previous = mesh.points;
-  for (std::uint32_t v = frame_vertex_count; v < vertex_count(); ++v) {
+  for (std::uint32_t v = kFrameVertexCount; v < vertex_count(); ++v) {
     if (is_hole(v)) continue;  // stays where its agent left
     const std::uint32_t o = owner(v);
     const Point p{x[o], y[o]};
     if (!(std::abs(p.x - frame_centre.x) < safe_half && std::abs(p.y - frame_centre.y) < safe_half)) return false;
     for (std::uint32_t i = vertex_slot_begin[v]; i < vertex_slot_begin[v + 1]; ++i)
-      if (vertex_slots[i] != no_index && !(Point{x[vertex_slots[i]], y[vertex_slots[i]]} == p)) return false;
+      if (vertex_slots[i] != kNoIndex && !(Point{x[vertex_slots[i]], y[vertex_slots[i]]} == p)) return false;
     mesh.points[v] = p;
   }
   return true;
@@ -498,7 +498,7 @@ std::vector<std::uint32_t> KineticDelaunay::Impl::put_back_folded() {
 
 void KineticDelaunay::Impl::link(std::uint32_t a, std::uint32_t b) {
   mesh.opposite[a] = b;
-  if (b != no_index) mesh.opposite[b] = a;
+  if (b != kNoIndex) mesh.opposite[b] = a;
 }
 
 // Flips the edge facing `corner`: triangles (a, b, e) and (f, e, b) become
@@ -578,7 +578,7 @@ bool KineticDelaunay::Impl::repair(std::span<const double> x, std::span<const do
   if (x.size() != agent_count() || !move_all(x, y)) return false;
   const std::vector<std::uint32_t> deferred = put_back_folded();
   flip_queue = parallel_collect(mesh.opposite.size(), [&](std::size_t c) {
-    return mesh.opposite[c] != no_index && c < mesh.opposite[c] && is_illegal(static_cast<std::uint32_t>(c));
+    return mesh.opposite[c] != kNoIndex && c < mesh.opposite[c] && is_illegal(static_cast<std::uint32_t>(c));
   });
   flip_queued();
   for (const std::uint32_t v : deferred) {
@@ -597,7 +597,7 @@ bool KineticDelaunay::Impl::corner_is_consistent(std::uint32_t c) const {
   if (vertex[c] >= vertex_count()) return false;
   if (c % 3 == 0 && !is_ccw(c / 3)) return false;
   const std::uint32_t d = mesh.opposite[c];
-  if (d == no_index) return !is_agent_vertex(vertex[next(c)]) && !is_agent_vertex(vertex[prev(c)]);
+  if (d == kNoIndex) return !is_agent_vertex(vertex[next(c)]) && !is_agent_vertex(vertex[prev(c)]);
   return d < vertex.size() && mesh.opposite[d] == c && vertex[next(c)] == vertex[prev(d)] &&
          vertex[prev(c)] == vertex[next(d)] && !is_illegal(c);
 }
@@ -611,7 +611,7 @@ KineticDelaunay& KineticDelaunay::operator=(KineticDelaunay&&) noexcept = defaul
 
 void KineticDelaunay::update(std::span<const double> x, std::span<const double> y) {
   if (x.size() != y.size()) throw std::invalid_argument("KineticDelaunay::update: x and y differ in length");
-  if (x.size() >= no_index) throw std::invalid_argument("KineticDelaunay::update: too many agents");
+  if (x.size() >= kNoIndex) throw std::invalid_argument("KineticDelaunay::update: too many agents");
   if (!impl_->built || !impl_->repair(x, y)) impl_->rebuild(x, y);
 }
 
@@ -624,16 +624,16 @@ void KineticDelaunay::remove_slot(std::size_t slot) {
   const auto last = static_cast<std::uint32_t>(impl.agent_count() - 1);
   if (impl.built) {
     const std::uint32_t v = impl.slot_vertex[removed];
-    if (v == no_index) {
+    if (v == kNoIndex) {
       std::erase(impl.excluded_slots, removed);
     } else {
       for (std::uint32_t i = impl.vertex_slot_begin[v]; i < impl.vertex_slot_begin[v + 1]; ++i)
-        if (impl.vertex_slots[i] == removed) impl.vertex_slots[i] = no_index;
+        if (impl.vertex_slots[i] == removed) impl.vertex_slots[i] = kNoIndex;
       if (--impl.vertex_live[v] == 0) ++impl.holes;
     }
     if (last != removed) {  // the last agent takes the freed slot
       const std::uint32_t w = impl.slot_vertex[last];
-      if (w == no_index) {
+      if (w == kNoIndex) {
         std::replace(impl.excluded_slots.begin(), impl.excluded_slots.end(), last, removed);
       } else {
         for (std::uint32_t i = impl.vertex_slot_begin[w]; i < impl.vertex_slot_begin[w + 1]; ++i)
@@ -708,7 +708,7 @@ std::size_t KineticDelaunay::edge_count() const {
   std::size_t count = 0;
   for (std::uint32_t c = 0; c < impl.mesh.opposite.size(); ++c) {
     const std::uint32_t d = impl.mesh.opposite[c];
-    if ((d == no_index || c < d) && is_agent_vertex(impl.mesh.corner_vertex[next(c)]) &&
+    if ((d == kNoIndex || c < d) && is_agent_vertex(impl.mesh.corner_vertex[next(c)]) &&
         is_agent_vertex(impl.mesh.corner_vertex[prev(c)]))
       ++count;
   }

@@ -11,7 +11,7 @@ namespace throng::navmesh {
 namespace {
 
 using Ids = std::vector<std::uint32_t>;
-constexpr std::uint32_t none = AbstractNode::none;
+constexpr std::uint32_t kNone = AbstractNode::kNone;
 
 // L&D 2004 §3.2: p(c) = arity(c)·(arity(c) − 1), the number of paths traversing c.
 std::int64_t traversals(std::size_t arity) {
@@ -155,7 +155,7 @@ std::uint32_t TreeBuilder::next_in_chain(std::uint32_t node, std::uint32_t previ
                                          const std::vector<bool>& in_chain) const {
   for (std::uint32_t n : neighbours_[node])
     if (n != previous && n < in_chain.size() && in_chain[n]) return n;
-  return none;
+  return kNone;
 }
 
 // The maximal chain through start, in order. Chain nodes have at most two
@@ -163,17 +163,17 @@ std::uint32_t TreeBuilder::next_in_chain(std::uint32_t node, std::uint32_t previ
 // corridor: a whole component without crossroads).
 Ids TreeBuilder::trace_chain(std::uint32_t start, const std::vector<bool>& in_chain, std::vector<bool>& visited) const {
   std::uint32_t end = start;
-  for (std::uint32_t previous = none;;) {
+  for (std::uint32_t previous = kNone;;) {
     const std::uint32_t next = next_in_chain(end, previous, in_chain);
-    if (next == none || next == start) break;
+    if (next == kNone || next == start) break;
     previous = end;
     end = next;
   }
   Ids chain{end};
   visited[end] = true;
-  for (std::uint32_t previous = none, node = end;;) {
+  for (std::uint32_t previous = kNone, node = end;;) {
     const std::uint32_t next = next_in_chain(node, previous, in_chain);
-    if (next == none || visited[next]) break;
+    if (next == kNone || visited[next]) break;
     chain.push_back(next);
     visited[next] = true;
     previous = node;
@@ -221,17 +221,17 @@ bool TreeBuilder::merge_passages() {
   bool changed = false;
   for (std::uint32_t passage : snapshot) {
     if (!active_[passage] || arity(passage) != 2) continue;
-    std::uint32_t best = none;
+    std::uint32_t best = kNone;
     std::int64_t best_add = 0;
     for (std::uint32_t n : neighbours_[passage]) {
       if (!is_crossroads(n)) continue;
       const std::int64_t add = added_paths(passage, n);
-      if (best == none || add < best_add) {
+      if (best == kNone || add < best_add) {
         best = n;
         best_add = add;
       }
     }
-    if (best == none) continue;
+    if (best == kNone) continue;
     merge(best, passage);
     changed = true;
   }

@@ -21,7 +21,7 @@ void count_segments(const Triangulation& t, double& constrained, double& free_se
     if (!t.navigable[f]) continue;
     for (int e = 0; e < 3; ++e) {
       const std::int32_t other = t.neighbours[f][e];
-      const bool other_navigable = other != Triangulation::no_neighbour && t.navigable[static_cast<std::size_t>(other)];
+      const bool other_navigable = other != Triangulation::kNoNeighbour && t.navigable[static_cast<std::size_t>(other)];
       if (other_navigable && static_cast<std::size_t>(other) < f) continue;  // counted from the other side
       (t.constrained[f][e] ? constrained : free_segments) += 1;
     }
@@ -70,13 +70,13 @@ void count_results(NavMesh& out, const Topology& topology) {
 
 // Vertices are single precision: beyond a million metres their spacing
 // exceeds 6 cm, too coarse for doors and corridors.
-constexpr double max_coordinate_m = 1e6;
+constexpr double kMaxCoordinateM = 1e6;
 
 void check_coordinates(const mesh::TriangleMesh& mesh) {
   const Aabb3 box = mesh.bounds();
   if (box.empty()) throw InputError("model has no triangles");
   const double reach = std::max(box.min.cwiseAbs().maxCoeff(), box.max.cwiseAbs().maxCoeff());
-  if (reach >= max_coordinate_m) {
+  if (reach >= kMaxCoordinateM) {
     char message[200];
     std::snprintf(message, sizeof message,
                   "model coordinates reach %.3g m; single-precision vertices are coarser than 6 cm beyond 1e6 m: "

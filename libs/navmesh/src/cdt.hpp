@@ -147,7 +147,7 @@ inline Triangulation to_triangulation(const Cdt& cdt) {
          first});
   }
   std::sort(faces.begin(), faces.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
-  for (const Face_handle f : cdt.all_face_handles()) f->info().index = Triangulation::no_neighbour;
+  for (const Face_handle f : cdt.all_face_handles()) f->info().index = Triangulation::kNoNeighbour;
   for (std::size_t k = 0; k < faces.size(); ++k) faces[k].face->info().index = static_cast<std::int32_t>(k);
 
   out.triangles.reserve(faces.size());

@@ -5,7 +5,7 @@
 namespace throng::navmesh {
 namespace {
 
-bool is_wall(std::int32_t portal) { return portal == CellMesh::no_portal; }
+bool is_wall(std::int32_t portal) { return portal == CellMesh::kNoPortal; }
 
 // Per cell, the indices of its own wall edges in wall_edges() order.
 std::vector<std::vector<std::uint32_t>> own_walls(const CellMesh& mesh) {

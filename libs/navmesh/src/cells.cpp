@@ -48,7 +48,7 @@ void append_mesh(const CellMesh& m, CellMesh& out) {
   for (ConvexCell c : m.cells) {
     for (std::uint32_t& v : c.vertices) v += vertex_offset;
     for (std::int32_t& p : c.edge_portal)
-      if (p != CellMesh::no_portal) p += portal_offset;
+      if (p != CellMesh::kNoPortal) p += portal_offset;
     out.cells.push_back(std::move(c));
   }
   for (Portal p : m.portals) {

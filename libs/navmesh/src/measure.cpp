@@ -57,7 +57,7 @@ std::vector<Segment2> wall_segments(const CellMesh& m) {
   std::vector<Segment2> walls;
   for (const ConvexCell& c : m.cells)
     for (std::size_t i = 0, n = c.vertices.size(); i < n; ++i)
-      if (c.edge_portal[i] == CellMesh::no_portal)
+      if (c.edge_portal[i] == CellMesh::kNoPortal)
         walls.push_back({m.vertices[c.vertices[i]], m.vertices[c.vertices[(i + 1) % n]]});
   return walls;
 }

@@ -29,7 +29,7 @@ namespace throng::navmesh {
 
 namespace {
 
-constexpr std::int32_t none = -1;
+constexpr std::int32_t kNone = -1;
 
 // Half-edge h = 3·face + i is edge i of the face, which runs from its vertex
 // (i+1)%3 to its vertex (i+2)%3: the three edges of a counter-clockwise face in
@@ -58,19 +58,19 @@ void check_input(const Triangulation& t) {
 // non-navigable face (which a correct flood never produces, but a wall is the
 // safe reading).
 std::int32_t twin_of(const Triangulation& t, std::uint32_t f, std::uint32_t i) {
-  if (t.constrained[f][i]) return none;
+  if (t.constrained[f][i]) return kNone;
   const std::int32_t n = t.neighbours[f][i];
-  if (n < 0 || static_cast<std::size_t>(n) >= t.size()) return none;
+  if (n < 0 || static_cast<std::size_t>(n) >= t.size()) return kNone;
   const auto g = static_cast<std::uint32_t>(n);
-  if (!t.navigable[g]) return none;
+  if (!t.navigable[g]) return kNone;
   const std::int32_t h = half_edge(f, i);
   for (std::uint32_t j = 0; j < 3; ++j) {
     const std::int32_t k = half_edge(g, j);
     if (t.neighbours[g][j] == static_cast<std::int32_t>(f) && origin(t, k) == target(t, h) &&
         target(t, k) == origin(t, h))
-      return t.constrained[g][j] ? none : k;
+      return t.constrained[g][j] ? kNone : k;
   }
-  return none;  // inconsistent adjacency: do not cross it
+  return kNone;  // inconsistent adjacency: do not cross it
 }
 
 // Lexicographic order of points, exact.
@@ -93,7 +93,7 @@ bool convex_corner(const Vec2& p, const Vec2& v, const Vec2& n) {
 struct FreeSegment {
   double length = 0;
   std::uint32_t low = 0, high = 0;  // its vertex indices, sorted: the tie-break
-  std::int32_t edge = none;
+  std::int32_t edge = kNone;
 };
 
 // Decreasing length; equal lengths by vertex pair, so the order depends on the
@@ -113,11 +113,11 @@ bool visited_before(const FreeSegment& a, const FreeSegment& b) {
 class FreeEdgeHeaps {
  public:
   FreeEdgeHeaps(const std::vector<double>& length, std::size_t half_edges)
-      : length_(length), child_(half_edges, none), sibling_(half_edges, none) {}
+      : length_(length), child_(half_edges, kNone), sibling_(half_edges, kNone) {}
 
   std::int32_t meld(std::int32_t a, std::int32_t b) {
-    if (a == none) return b;
-    if (b == none) return a;
+    if (a == kNone) return b;
+    if (b == kNone) return a;
     if (length_[b] > length_[a]) std::swap(a, b);
     sibling_[b] = child_[a];
     child_[a] = b;
@@ -127,16 +127,16 @@ class FreeEdgeHeaps {
   // The heap without its top; the top becomes a lone node that may be melded again.
   std::int32_t pop(std::int32_t top) {
     std::int32_t first = child_[top];
-    child_[top] = none;
+    child_[top] = kNone;
     pairs_.clear();
-    while (first != none) {  // two-pass pairing: left to right in pairs...
+    while (first != kNone) {  // two-pass pairing: left to right in pairs...
       const std::int32_t a = first, b = sibling_[a];
-      first = b == none ? none : sibling_[b];
-      sibling_[a] = none;
-      if (b != none) sibling_[b] = none;
+      first = b == kNone ? kNone : sibling_[b];
+      sibling_[a] = kNone;
+      if (b != kNone) sibling_[b] = kNone;
       pairs_.push_back(meld(a, b));
     }
-    std::int32_t heap = none;  // ...then right to left into one
+    std::int32_t heap = kNone;  // ...then right to left into one
     for (auto it = pairs_.rbegin(); it != pairs_.rend(); ++it) heap = meld(*it, heap);
     return heap;
   }
@@ -149,16 +149,16 @@ class FreeEdgeHeaps {
 
 // What a root face of the union-find knows about its cell.
 struct CellState {
-  std::int32_t head = none;     // any half-edge of the boundary loop
+  std::int32_t head = kNone;    // any half-edge of the boundary loop
   std::uint32_t loop_size = 0;  // edges in the loop
   std::uint32_t faces = 0;      // triangles in the cell: union by size
-  std::int32_t heap = none;     // its boundary's free edges (and lazily, removed ones)
+  std::int32_t heap = kNone;    // its boundary's free edges (and lazily, removed ones)
 };
 
 // The shared stretch of two cells: half-edges first..last in the first cell's
 // loop (their twins run last..first in the second's).
 struct SharedChain {
-  std::int32_t first = none, last = none;
+  std::int32_t first = kNone, last = kNone;
   std::uint32_t size = 0;
 };
 
@@ -168,9 +168,9 @@ class CellMerger {
       : t_(t),
         parent_(t.size()),
         cells_(t.size()),
-        twin_(3 * t.size(), none),
-        next_(3 * t.size(), none),
-        prev_(3 * t.size(), none),
+        twin_(3 * t.size(), kNone),
+        next_(3 * t.size(), kNone),
+        prev_(3 * t.size(), kNone),
         length_(3 * t.size(), 0.0),
         removed_(3 * t.size(), 0),
         stamp_(3 * t.size(), 0),
@@ -210,14 +210,14 @@ class CellMerger {
       prev_[h] = half_edge(f, (i + 2) % 3);
       length_[h] = (t_.vertices[target(t_, h)] - t_.vertices[origin(t_, h)]).norm();
       twin_[h] = twin_of(t_, f, i);
-      if (twin_[h] != none) c.heap = heaps_.meld(c.heap, h);
+      if (twin_[h] != kNone) c.heap = heaps_.meld(c.heap, h);
     }
   }
 
   std::vector<FreeSegment> free_segments() const {
     std::vector<FreeSegment> segments;
     for (std::int32_t h = 0; h < static_cast<std::int32_t>(twin_.size()); ++h) {
-      if (twin_[h] == none || twin_[h] < h) continue;  // walls; each pair once
+      if (twin_[h] == kNone || twin_[h] < h) continue;  // walls; each pair once
       const std::uint32_t a = origin(t_, h), b = target(t_, h);
       segments.push_back({length_[h], std::min(a, b), std::max(a, b), h});
     }
@@ -229,12 +229,12 @@ class CellMerger {
   // adjacent convex cells share one straight stretch, so this finds all of it.
   SharedChain shared_chain(std::int32_t h, std::uint32_t limit) const {
     SharedChain chain{h, h, 1};
-    while (chain.size < limit && twin_[next_[chain.last]] != none &&
+    while (chain.size < limit && twin_[next_[chain.last]] != kNone &&
            twin_[next_[chain.last]] == prev_[twin_[chain.last]]) {
       chain.last = next_[chain.last];
       ++chain.size;
     }
-    while (chain.size < limit && twin_[prev_[chain.first]] != none &&
+    while (chain.size < limit && twin_[prev_[chain.first]] != kNone &&
            twin_[prev_[chain.first]] == next_[twin_[chain.first]]) {
       chain.first = prev_[chain.first];
       ++chain.size;
@@ -264,7 +264,7 @@ class CellMerger {
   // edges leave the heap for good, chain edges go to `set_aside` so that a
   // rejected merge can put them back.
   double longest_outside_chain(CellState& c, std::vector<std::int32_t>& set_aside) {
-    while (c.heap != none) {
+    while (c.heap != kNone) {
       const std::int32_t top = c.heap;
       if (!removed_[top] && stamp_[top] != attempt_) return length_[top];
       c.heap = heaps_.pop(top);
@@ -280,8 +280,8 @@ class CellMerger {
   // Condition (2), cheap half: the cell's longest free edge is longer than
   // the shared one and cannot be in the chain (it faces a third cell).
   bool keeps_longer_edge(CellState& c, std::uint32_t other, double shared) {
-    while (c.heap != none && removed_[c.heap]) c.heap = heaps_.pop(c.heap);
-    return c.heap != none && length_[c.heap] > shared && find(face_of(twin_[c.heap])) != other;
+    while (c.heap != kNone && removed_[c.heap]) c.heap = heaps_.pop(c.heap);
+    return c.heap != kNone && length_[c.heap] > shared && find(face_of(twin_[c.heap])) != other;
   }
 
   void try_merge(std::int32_t h) {
@@ -373,8 +373,8 @@ class CellMeshBuilder {
 
   CellMesh build() {
     number_cells();
-    vertex_index_.assign(t_.vertices.size(), none);
-    portal_of_edge_.assign(3 * t_.size(), none);
+    vertex_index_.assign(t_.vertices.size(), kNone);
+    portal_of_edge_.assign(3 * t_.size(), kNone);
     for (std::uint32_t c = 0; c < roots_.size(); ++c) add_cell(c);
     return std::move(mesh_);
   }
@@ -382,18 +382,18 @@ class CellMeshBuilder {
  private:
   // Cells in order of their lowest face.
   void number_cells() {
-    cell_of_root_.assign(t_.size(), none);
+    cell_of_root_.assign(t_.size(), kNone);
     for (std::uint32_t f = 0; f < t_.size(); ++f) {
       if (!t_.navigable[f]) continue;
       const std::uint32_t r = merger_.find(f);
-      if (cell_of_root_[r] != none) continue;
+      if (cell_of_root_[r] != kNone) continue;
       cell_of_root_[r] = static_cast<std::int32_t>(roots_.size());
       roots_.push_back(r);
     }
   }
 
   std::uint32_t vertex(std::uint32_t v) {
-    if (vertex_index_[v] == none) {
+    if (vertex_index_[v] == kNone) {
       vertex_index_[v] = static_cast<std::int32_t>(mesh_.vertices.size());
       mesh_.vertices.push_back(t_.vertices[v]);
     }
@@ -403,13 +403,13 @@ class CellMeshBuilder {
   // The cell across a boundary edge, or none for a wall.
   std::int32_t cell_across(std::int32_t h) {
     const std::int32_t w = merger_.twin(h);
-    return w == none ? none : cell_of_root_[merger_.find(face_of(w))];
+    return w == kNone ? kNone : cell_of_root_[merger_.find(face_of(w))];
   }
 
   // Edge h continues edge g's portal: same neighbour, same straight line.
   bool continues(std::int32_t g, std::int32_t h) {
     const std::int32_t d = cell_across(g);
-    return d != none && d == cell_across(h) &&
+    return d != kNone && d == cell_across(h) &&
            orientation(t_.vertices[origin(t_, g)], t_.vertices[target(t_, g)], t_.vertices[target(t_, h)]) ==
                Orientation::collinear;
   }
@@ -419,7 +419,7 @@ class CellMeshBuilder {
     ConvexCell cell;
     cell.level = level_;
     for (const std::int32_t h : loop) cell.vertices.push_back(vertex(origin(t_, h)));
-    cell.edge_portal.assign(loop.size(), CellMesh::no_portal);
+    cell.edge_portal.assign(loop.size(), CellMesh::kNoPortal);
     // Group the loop into runs; begin at a run's first edge so no run wraps.
     const std::size_t n = loop.size();
     std::size_t begin = 0;
@@ -443,9 +443,9 @@ class CellMeshBuilder {
     const std::size_t n = loop.size();
     const std::int32_t head = loop[first % n], tail = loop[(first + run - 1) % n];
     const std::int32_t d = cell_across(head);
-    if (d == none) return;
+    if (d == kNone) return;
     std::int32_t portal = portal_of_edge_[head];
-    if (portal == none) {
+    if (portal == kNone) {
       Portal p;
       p.a = vertex(origin(t_, head));
       p.b = vertex(target(t_, tail));

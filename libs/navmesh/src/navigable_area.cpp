@@ -79,7 +79,7 @@ Regions label_regions(const Triangulation& t) {
       }
       for (std::size_t i = 0; i < 3; ++i) {
         const std::int32_t n = t.neighbours[f][i];
-        if (t.constrained[f][i] || n == Triangulation::no_neighbour) continue;
+        if (t.constrained[f][i] || n == Triangulation::kNoNeighbour) continue;
         if (regions.of_face[static_cast<std::size_t>(n)] >= 0) continue;
         regions.of_face[static_cast<std::size_t>(n)] = id;
         stack.push_back(static_cast<std::size_t>(n));
@@ -213,7 +213,7 @@ WallGraph kept_walls(const Triangulation& t) {
     for (std::size_t i = 0; i < 3; ++i) {
       if (!t.constrained[f][i] || !t.navigable[f]) continue;
       const std::int32_t n = t.neighbours[f][i];
-      const bool n_navigable = n != Triangulation::no_neighbour && t.navigable[static_cast<std::size_t>(n)];
+      const bool n_navigable = n != Triangulation::kNoNeighbour && t.navigable[static_cast<std::size_t>(n)];
       if (n_navigable && static_cast<std::size_t>(n) < f) continue;  // a wall with floor on both sides, taken from n
       const std::uint32_t p = t.triangles[f][(i + 1) % 3], q = t.triangles[f][(i + 2) % 3];
       const auto id = static_cast<std::uint32_t>(graph.edges.size());

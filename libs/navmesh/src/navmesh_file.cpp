@@ -149,7 +149,7 @@ Triangulation read_triangulation(BinaryReader& r) {
     for (int k = 0; k < 3; ++k) {
       if (t.triangles[f][k] >= t.vertices.size()) r.fail("a triangle refers to a missing vertex");
       const std::int32_t nb = t.neighbours[f][k];
-      if (nb != Triangulation::no_neighbour && (nb < 0 || static_cast<std::size_t>(nb) >= n))
+      if (nb != Triangulation::kNoNeighbour && (nb < 0 || static_cast<std::size_t>(nb) >= n))
         r.fail("a triangle refers to a missing neighbour");
     }
   return t;
@@ -176,7 +176,7 @@ CellMesh read_cells(BinaryReader& r) {
     for (auto v : c.vertices)
       if (v >= m.vertices.size()) r.fail("a cell refers to a missing vertex");
     for (auto p : c.edge_portal)
-      if (p != CellMesh::no_portal && (p < 0 || static_cast<std::size_t>(p) >= m.portals.size()))
+      if (p != CellMesh::kNoPortal && (p < 0 || static_cast<std::size_t>(p) >= m.portals.size()))
         r.fail("a cell refers to a missing portal");
     if (c.level >= m.level_heights.size()) r.fail("a cell refers to a missing level");
   }
@@ -204,7 +204,7 @@ AbstractionTree read_tree(BinaryReader& r, const CellMesh& cells) {
   // checking it rules out cycles, which would make every walk up or down loop.
   for (std::size_t i = 0; i < n; ++i) {
     const AbstractNode& node = t.nodes[i];
-    if (node.parent != AbstractNode::none && (node.parent >= n || node.parent <= i))
+    if (node.parent != AbstractNode::kNone && (node.parent >= n || node.parent <= i))
       r.fail("a tree node has a missing or misplaced parent");
     for (auto c : node.children)
       if (c >= i) r.fail("a tree node has a missing or misplaced child");
@@ -315,7 +315,7 @@ void write_navmesh(const NavMesh& navmesh, const std::filesystem::path& path) {
   hasher.add(payload.buffer().data(), payload.size());
   BinaryWriter header;
   header.bytes(kMagic);
-  header.u32(navmesh_format_version);
+  header.u32(kNavmeshFormatVersion);
   header.u32(0);
   header.u64(payload.size());
   header.u64(hasher.value());
@@ -339,9 +339,9 @@ bool is_navmesh_file(const std::filesystem::path& path) {
 NavMesh read_navmesh(const std::filesystem::path& path) {
   const std::string bytes = read_file_bytes(path, kMaxFileBytes);
   const Header h = read_header(bytes, path);
-  if (h.version != navmesh_format_version)
+  if (h.version != kNavmeshFormatVersion)
     throw InputError(path, ".navmesh format version " + std::to_string(h.version) + ", but this Throng reads version " +
-                               std::to_string(navmesh_format_version) + ": bake the model again");
+                               std::to_string(kNavmeshFormatVersion) + ": bake the model again");
   const std::size_t have = bytes.size() - kHeaderBytes;
   if (h.payload_bytes > have)
     throw InputError(path, "truncated .navmesh file (" + std::to_string(have) + " of " +

@@ -275,7 +275,7 @@ void count_segments(const Triangulation& t, BakeContext& context) {
     ++triangles;
     for (std::size_t i = 0; i < 3; ++i) {
       const std::int32_t n = t.neighbours[f][i];
-      const bool other_navigable = n != Triangulation::no_neighbour && t.navigable[static_cast<std::size_t>(n)];
+      const bool other_navigable = n != Triangulation::kNoNeighbour && t.navigable[static_cast<std::size_t>(n)];
       if (other_navigable && static_cast<std::size_t>(n) < f) continue;
       (t.constrained[f][i] ? constrained : free_segments) += 1;
     }

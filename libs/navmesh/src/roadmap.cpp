@@ -15,8 +15,8 @@ std::size_t Roadmap::memory_bytes() const {
 
 namespace {
 
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-constexpr double unreached = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
 
 // L&D 2004 §3.3: k key points per free segment. They keep the agent radius
 // from the portal's ends (the walls' corners); for k ≥ 2 the outermost two sit
@@ -85,7 +85,7 @@ RoadmapBuilder::RoadmapBuilder(const CellMesh& mesh, const AbstractionTree& tree
   check(params);
   roadmap_.keys_per_portal = k_;
   place_key_points(mesh, k_, params.agent_radius, roadmap_.key_points);
-  local_of_key_.assign(roadmap_.key_points.size(), none);
+  local_of_key_.assign(roadmap_.key_points.size(), kNone);
 }
 
 // Children come before their parents in node order, so one pass in node
@@ -154,7 +154,7 @@ bool RoadmapBuilder::add_abstract_paths(std::uint32_t node) {
       const std::uint32_t local = local_of_key_[boundary_keys[t]];
       if (!is_target[local]) continue;
       is_target[local] = false;
-      if (distance_[local] < unreached) store_path(source, boundary_keys[t]);
+      if (distance_[local] < kUnreached) store_path(source, boundary_keys[t]);
     }
   }
   clear_local_graph();
@@ -162,7 +162,7 @@ bool RoadmapBuilder::add_abstract_paths(std::uint32_t node) {
 }
 
 std::uint32_t RoadmapBuilder::local_vertex(std::uint32_t key) {
-  if (local_of_key_[key] == none) {
+  if (local_of_key_[key] == kNone) {
     local_of_key_[key] = static_cast<std::uint32_t>(key_of_local_.size());
     key_of_local_.push_back(key);
   }
@@ -191,12 +191,12 @@ void RoadmapBuilder::build_local_graph(const AbstractNode& node) {
   sorted_arcs_.resize(arcs_.size());
   std::vector<std::uint32_t> fill(first_arc_.begin(), first_arc_.end() - 1);
   for (const Arc& arc : arcs_) sorted_arcs_[fill[arc.from]++] = arc;
-  distance_.assign(key_of_local_.size(), unreached);
-  arrival_.assign(key_of_local_.size(), none);
+  distance_.assign(key_of_local_.size(), kUnreached);
+  arrival_.assign(key_of_local_.size(), kNone);
 }
 
 void RoadmapBuilder::clear_local_graph() {
-  for (std::uint32_t key : key_of_local_) local_of_key_[key] = none;
+  for (std::uint32_t key : key_of_local_) local_of_key_[key] = kNone;
   key_of_local_.clear();
   arcs_.clear();
   sorted_arcs_.clear();
@@ -204,8 +204,8 @@ void RoadmapBuilder::clear_local_graph() {
 
 // Dijkstra from one vertex, stopped once every wanted target is settled.
 void RoadmapBuilder::search_from(std::uint32_t source, std::size_t targets_wanted, const std::vector<bool>& is_target) {
-  std::fill(distance_.begin(), distance_.end(), unreached);
-  std::fill(arrival_.begin(), arrival_.end(), none);
+  std::fill(distance_.begin(), distance_.end(), kUnreached);
+  std::fill(arrival_.begin(), arrival_.end(), kNone);
   using Entry = std::pair<double, std::uint32_t>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   distance_[source] = 0;
@@ -231,7 +231,7 @@ void RoadmapBuilder::search_from(std::uint32_t source, std::size_t targets_wante
 // The length is the Dijkstra distance, the sum of the parts in walking order.
 void RoadmapBuilder::store_path(std::uint32_t source_key, std::uint32_t target_key) {
   reversed_parts_.clear();
-  for (std::uint32_t v = local_of_key_[target_key]; arrival_[v] != none; v = sorted_arcs_[arrival_[v]].from)
+  for (std::uint32_t v = local_of_key_[target_key]; arrival_[v] != kNone; v = sorted_arcs_[arrival_[v]].from)
     reversed_parts_.push_back(sorted_arcs_[arrival_[v]].ref);
   RoadmapPath path;
   path.from = source_key;

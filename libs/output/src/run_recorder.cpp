@@ -29,7 +29,7 @@ std::vector<Polygon2> wall_loops(const navmesh::CellMesh& mesh) {
   std::multimap<std::uint32_t, std::uint32_t> next;  // wall edge a -> b
   for (const navmesh::ConvexCell& cell : mesh.cells)
     for (std::size_t e = 0; e < cell.vertices.size(); ++e)
-      if (cell.edge_portal[e] == navmesh::CellMesh::no_portal)
+      if (cell.edge_portal[e] == navmesh::CellMesh::kNoPortal)
         next.emplace(cell.vertices[e], cell.vertices[(e + 1) % cell.vertices.size()]);
   std::vector<Polygon2> loops;
   while (!next.empty()) {

@@ -12,11 +12,11 @@ namespace throng::output {
 
 namespace {
 
-constexpr std::string_view csv_header = "frame,time,id,x,y,z,vx,vy\n";
-constexpr int decimals = 4;                   // 0.1 mm, 0.1 ms, 0.1 mm/s
-constexpr std::size_t flush_bytes = 1 << 20;  // rows are gathered and written 1 MiB at a time
+constexpr std::string_view kCsvHeader = "frame,time,id,x,y,z,vx,vy\n";
+constexpr int kDecimals = 4;                  // 0.1 mm, 0.1 ms, 0.1 mm/s
+constexpr std::size_t kFlushBytes = 1 << 20;  // rows are gathered and written 1 MiB at a time
 // The widest double in fixed notation: sign, 309 integer digits, point, decimals.
-constexpr std::size_t widest_fixed = 1 + 309 + 1 + decimals;
+constexpr std::size_t kWidestFixed = 1 + 309 + 1 + kDecimals;
 
 void append_unsigned(std::string& out, std::uint64_t value) {
   char digits[24];
@@ -24,12 +24,12 @@ void append_unsigned(std::string& out, std::uint64_t value) {
   out.append(digits, static_cast<std::size_t>(end - digits));
 }
 
-// `value` with `decimals` digits after the point. A value that rounds to
+// `value` with `kDecimals` digits after the point. A value that rounds to
 // zero is written "0.0000", never "-0.0000", so that a row does not depend
 // on the sign of a rounding residue.
 void append_fixed(std::string& out, double value) {
-  char text[widest_fixed + 8];
-  const char* end = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, decimals).ptr;
+  char text[kWidestFixed + 8];
+  const char* end = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, kDecimals).ptr;
   std::string_view printed(text, static_cast<std::size_t>(end - text));
   if (printed.starts_with('-') && printed.find_first_not_of("-0.") == std::string_view::npos) printed.remove_prefix(1);
   out.append(printed);
@@ -66,8 +66,8 @@ TrajectoryCsvWriter::TrajectoryCsvWriter(const std::filesystem::path& path) : im
   impl_->path = path;
   impl_->out.open(path, std::ios::binary | std::ios::trunc);
   if (!impl_->out) throw InputError(path, "cannot create the CSV trajectory file");
-  impl_->pending.reserve(flush_bytes + 4096);
-  impl_->pending.append(csv_header);
+  impl_->pending.reserve(kFlushBytes + 4096);
+  impl_->pending.append(kCsvHeader);
 }
 
 // Without finish(), write what was gathered but stay silent about errors:
@@ -80,7 +80,7 @@ TrajectoryCsvWriter::~TrajectoryCsvWriter() {
 void TrajectoryCsvWriter::write(const TrajectoryFrame& frame) {
   for (const TrajectorySample& s : frame.agents) {
     append_row(impl_->pending, frame, s);
-    if (impl_->pending.size() >= flush_bytes) impl_->flush_pending();
+    if (impl_->pending.size() >= kFlushBytes) impl_->flush_pending();
   }
 }
 

@@ -24,15 +24,15 @@ namespace throng::output {
 
 namespace {
 
-constexpr std::string_view magic = "THRGTRAJ";
-constexpr std::uint32_t format_version = 1;
+constexpr std::string_view kMagic = "THRGTRAJ";
+constexpr std::uint32_t kFormatVersion = 1;
 
-constexpr std::size_t fixed_header_bytes = 8 + 4 + 4 + 8 + 8 + 4 + 4 + 4 * 8;
-constexpr std::size_t frame_record_bytes = 8 + 8 + 8 + 4;
-constexpr std::size_t sample_bytes = 4 + 5 * 4;
-constexpr std::size_t agent_bytes = 4 + 4 + 4 + 4 + 8 + 8 + 4 + 1 + 3;
-constexpr std::size_t index_entry_bytes = 8;
-constexpr std::size_t trailer_bytes = 8 + 8 + 8 + 8;
+constexpr std::size_t kFixedHeaderBytes = 8 + 4 + 4 + 8 + 8 + 4 + 4 + 4 * 8;
+constexpr std::size_t kFrameRecordBytes = 8 + 8 + 8 + 4;
+constexpr std::size_t kSampleBytes = 4 + 5 * 4;
+constexpr std::size_t kAgentBytes = 4 + 4 + 4 + 4 + 8 + 8 + 4 + 1 + 3;
+constexpr std::size_t kIndexEntryBytes = 8;
+constexpr std::size_t kTrailerBytes = 8 + 8 + 8 + 8;
 
 // How every reading error starts; the reader adds which part is wrong.
 constexpr std::string_view kCorrupt = "corrupt trajectory file";
@@ -40,9 +40,9 @@ constexpr std::string_view kCorrupt = "corrupt trajectory file";
 // ---- encoding --------------------------------------------------------------
 
 void encode_header(BinaryWriter& out, const TrajectoryHeader& h, const std::filesystem::path& path) {
-  out.bytes(magic);
-  out.put(format_version);
-  out.put(static_cast<std::uint32_t>(sample_bytes));
+  out.bytes(kMagic);
+  out.put(kFormatVersion);
+  out.put(static_cast<std::uint32_t>(kSampleBytes));
   out.put(h.seed);
   out.put(h.dt);
   out.put(h.every);
@@ -112,23 +112,23 @@ std::string read_range(std::ifstream& in, std::uint64_t offset, std::uint64_t si
 }
 
 void check_magic(std::string_view bytes, const std::filesystem::path& path) {
-  if (bytes.substr(0, magic.size()) != magic) fail(path, "not a trajectory file (bad magic number)");
+  if (bytes.substr(0, kMagic.size()) != kMagic) fail(path, "not a trajectory file (bad magic number)");
 }
 
 // The fixed part of the header tells the version and how long the rest is.
 TrajectoryHeader decode_header(std::ifstream& in, std::uint64_t file_size, const std::filesystem::path& path,
                                std::uint64_t& header_size) {
-  if (file_size < magic.size()) fail(path, "not a trajectory file (shorter than its magic number)");
-  check_magic(read_range(in, 0, magic.size(), path), path);
-  if (file_size < fixed_header_bytes) fail(path, "truncated trajectory file: the header ends early");
-  const std::string fixed = read_range(in, 0, fixed_header_bytes, path);
+  if (file_size < kMagic.size()) fail(path, "not a trajectory file (shorter than its magic number)");
+  check_magic(read_range(in, 0, kMagic.size(), path), path);
+  if (file_size < kFixedHeaderBytes) fail(path, "truncated trajectory file: the header ends early");
+  const std::string fixed = read_range(in, 0, kFixedHeaderBytes, path);
   BinaryReader src(fixed, path, std::string(kCorrupt), "header");
-  src.skip(magic.size());
+  src.skip(kMagic.size());
   const auto version = src.get<std::uint32_t>();
-  if (version != format_version)
+  if (version != kFormatVersion)
     fail(path, "unsupported trajectory file version " + std::to_string(version) + " (this build reads version " +
-                   std::to_string(format_version) + ")");
-  if (src.get<std::uint32_t>() != sample_bytes) src.fail("the sample size is not " + std::to_string(sample_bytes));
+                   std::to_string(kFormatVersion) + ")");
+  if (src.get<std::uint32_t>() != kSampleBytes) src.fail("the sample size is not " + std::to_string(kSampleBytes));
   TrajectoryHeader h;
   h.seed = src.get<std::uint64_t>();
   h.dt = src.get<double>();
@@ -138,28 +138,28 @@ TrajectoryHeader decode_header(std::ifstream& in, std::uint64_t file_size, const
   h.bounds.min.y() = src.get<double>();
   h.bounds.max.x() = src.get<double>();
   h.bounds.max.y() = src.get<double>();
-  header_size = fixed_header_bytes + scene_bytes;
-  if (header_size + trailer_bytes > file_size) fail(path, "truncated trajectory file: the header ends early");
-  h.scene = read_range(in, fixed_header_bytes, scene_bytes, path);
+  header_size = kFixedHeaderBytes + scene_bytes;
+  if (header_size + kTrailerBytes > file_size) fail(path, "truncated trajectory file: the header ends early");
+  h.scene = read_range(in, kFixedHeaderBytes, scene_bytes, path);
   return h;
 }
 
 Trailer decode_trailer(std::ifstream& in, std::uint64_t file_size, std::uint64_t header_size,
                        const std::filesystem::path& path) {
-  const std::string bytes = read_range(in, file_size - trailer_bytes, trailer_bytes, path);
+  const std::string bytes = read_range(in, file_size - kTrailerBytes, kTrailerBytes, path);
   BinaryReader src(bytes, path, std::string(kCorrupt), "trailer");
   Trailer t;
   t.footer_offset = src.get<std::uint64_t>();
   t.index_offset = src.get<std::uint64_t>();
   t.frame_count = src.get<std::uint64_t>();
-  if (src.bytes(magic.size()) != magic)
+  if (src.bytes(kMagic.size()) != kMagic)
     fail(path, "truncated trajectory file: no trailer (the writer did not finish, or the copy is incomplete)");
   // The index fills exactly the space between its offset and the trailer.
-  const std::uint64_t index_space = file_size - trailer_bytes;
+  const std::uint64_t index_space = file_size - kTrailerBytes;
   const bool consistent = header_size <= t.footer_offset && t.footer_offset <= t.index_offset &&
                           t.index_offset <= index_space &&
-                          (index_space - t.index_offset) / index_entry_bytes == t.frame_count &&
-                          (index_space - t.index_offset) % index_entry_bytes == 0;
+                          (index_space - t.index_offset) / kIndexEntryBytes == t.frame_count &&
+                          (index_space - t.index_offset) % kIndexEntryBytes == 0;
   if (!consistent)
     fail(path, "inconsistent trajectory file: the trailer's offsets and frame count (" +
                    std::to_string(t.frame_count) + ") do not match the file size " + std::to_string(file_size));
@@ -169,7 +169,7 @@ Trailer decode_trailer(std::ifstream& in, std::uint64_t file_size, std::uint64_t
 TrajectoryFooter decode_footer(std::string_view bytes, const std::filesystem::path& path) {
   BinaryReader src(bytes, path, std::string(kCorrupt), "footer");
   TrajectoryFooter footer;
-  footer.agents.resize(src.count<std::uint32_t>(agent_bytes));
+  footer.agents.resize(src.count<std::uint32_t>(kAgentBytes));
   for (TrajectoryAgent& a : footer.agents) {
     a.id = src.get<std::uint32_t>();
     a.group = src.get<std::uint32_t>();
@@ -200,9 +200,9 @@ std::vector<std::uint64_t> decode_index(std::string_view bytes, const Trailer& t
   for (const std::uint64_t& offset : offsets) {
     if (&offset == &offsets.front() && offset != header_size) src.fail("the first frame does not follow the header");
     if (offset < earliest) src.fail("two frames of the index overlap");
-    if (offset > t.footer_offset || t.footer_offset - offset < frame_record_bytes)
+    if (offset > t.footer_offset || t.footer_offset - offset < kFrameRecordBytes)
       src.fail("a frame runs into the footer");
-    earliest = offset + frame_record_bytes;
+    earliest = offset + kFrameRecordBytes;
   }
   if (offsets.empty() && t.footer_offset != header_size) src.fail("no frames, yet bytes between header and footer");
   return offsets;
@@ -277,7 +277,7 @@ void TrajectoryWriter::finish(const TrajectoryFooter& footer) {
   w.scratch.put(footer_offset);
   w.scratch.put(index_offset);
   w.scratch.put(static_cast<std::uint64_t>(w.offsets.size()));
-  w.scratch.bytes(magic);
+  w.scratch.bytes(kMagic);
   w.append(w.scratch);
 
   w.out.close();
@@ -312,7 +312,7 @@ TrajectoryReader::TrajectoryReader(const std::filesystem::path& path) : impl_(st
   r.footer_offset = trailer.footer_offset;
   r.footer = decode_footer(read_range(r.in, trailer.footer_offset, trailer.index_offset - trailer.footer_offset, path),
                            path);
-  r.offsets = decode_index(read_range(r.in, trailer.index_offset, trailer.frame_count * index_entry_bytes, path),
+  r.offsets = decode_index(read_range(r.in, trailer.index_offset, trailer.frame_count * kIndexEntryBytes, path),
                            trailer, header_size, path);
 }
 
@@ -340,7 +340,7 @@ TrajectoryFrame TrajectoryReader::frame(std::uint64_t index) const {
   f.step = src.get<std::uint64_t>();
   f.time_s = src.get<double>();
   const auto count = src.get<std::uint32_t>();
-  if (src.remaining() != std::uint64_t{count} * sample_bytes)
+  if (src.remaining() != std::uint64_t{count} * kSampleBytes)
     src.fail("frame " + std::to_string(index) + " holds " + std::to_string(src.remaining()) + " bytes for " +
              std::to_string(count) + " agents");
   f.agents.resize(count);

@@ -25,11 +25,11 @@ namespace throng::output {
 
 namespace {
 
-constexpr int jupedsim_database_version = 3;
-constexpr int wkt_decimals = 4;          // 0.1 mm, also for city-sized scenes hundreds of metres across
-constexpr double standing_speed = 1e-3;  // [m/s] below this the velocity says nothing about the heading
+constexpr int kJupedsimDatabaseVersion = 3;
+constexpr int kWktDecimals = 4;          // 0.1 mm, also for city-sized scenes hundreds of metres across
+constexpr double kStandingSpeed = 1e-3;  // [m/s] below this the velocity says nothing about the heading
 
-constexpr std::string_view schema = R"sql(
+constexpr std::string_view kSchema = R"sql(
 CREATE TABLE trajectory_data (
   frame INTEGER NOT NULL,
   id INTEGER NOT NULL,
@@ -48,7 +48,7 @@ CREATE INDEX frame_id_idx ON trajectory_data(frame, id);
 
 void append_coordinate(std::string& out, double value) {
   char text[400];  // wider than any double in fixed notation
-  const char* end = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, wkt_decimals).ptr;
+  const char* end = std::to_chars(text, text + sizeof text, value, std::chars_format::fixed, kWktDecimals).ptr;
   std::string_view printed(text, static_cast<std::size_t>(end - text));
   // "-0.0000" and "0.0000" are the same point: keep the WKT independent of rounding residues.
   if (printed.starts_with('-') && printed.find_first_not_of("-0.") == std::string_view::npos) printed.remove_prefix(1);
@@ -113,7 +113,7 @@ double position_value(float v) { return std::round(static_cast<double>(v) * 1e4)
 Vec2 heading(const TrajectorySample& s) {
   const Vec2 v(s.vx, s.vy);
   const double speed = v.norm();
-  return speed < standing_speed ? Vec2(1, 0) : Vec2(v / speed);
+  return speed < kStandingSpeed ? Vec2(1, 0) : Vec2(v / speed);
 }
 
 std::int64_t geometry_hash_of(const std::string& wkt) {
@@ -246,9 +246,9 @@ TrajectorySqliteWriter::TrajectorySqliteWriter(const std::filesystem::path& path
   w.path = path;
   w.open();
   w.exec("BEGIN", "cannot start a transaction");
-  w.exec(schema, "cannot create the tables");
+  w.exec(kSchema, "cannot create the tables");
   w.set_metadata = w.prepare("INSERT OR REPLACE INTO metadata(key, value) VALUES(?, ?)");
-  w.put_metadata("version", std::to_string(jupedsim_database_version));
+  w.put_metadata("version", std::to_string(kJupedsimDatabaseVersion));
   // Frames are numbered step / every, so a frame lasts dt · every seconds.
   w.put_metadata("fps", number_text(1.0 / (header.dt * header.every)));
   w.put_metadata("every_nth_frame", std::to_string(header.every));

@@ -14,11 +14,12 @@
 
 namespace throng::planning::detail {
 
-inline constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-inline constexpr double unreached = std::numeric_limits<double>::infinity();
+inline constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+inline constexpr double kUnreached = std::numeric_limits<double>::infinity();
 
 // Per key point: the width of its portal, so that the closed-portal test
-// (width < 2·radius, DESIGN §3 step 6) reads one array in the hot loop.
+// (width < 2·radius: the agent does not fit through; docs/planning.md)
+// reads one array in the hot loop.
 inline std::vector<double> key_widths(const navmesh::NavMesh& navmesh) {
   const navmesh::Roadmap& roadmap = navmesh.roadmap;
   std::vector<double> widths(roadmap.key_points.size());
@@ -79,7 +80,7 @@ class SearchScratch {
     open_.clear();
   }
 
-  double g(std::uint32_t node) const { return stamp_[node] == current_ ? g_[node] : unreached; }
+  double g(std::uint32_t node) const { return stamp_[node] == current_ ? g_[node] : kUnreached; }
   bool closed(std::uint32_t node) const { return stamp_[node] == current_ && closed_[node]; }
   std::uint32_t parent(std::uint32_t node) const { return parent_[node]; }
   std::uint32_t via(std::uint32_t node) const { return via_[node]; }
@@ -106,7 +107,7 @@ class SearchScratch {
       closed_[entry.node] = 1;
       return entry.node;
     }
-    return none;
+    return kNone;
   }
 
  private:
@@ -139,8 +140,8 @@ template <class Graph>
 bool run_astar(Graph& graph, SearchScratch& scratch, std::uint32_t start, std::uint32_t goal,
                std::size_t& expanded) {
   const Vec2 goal_point = graph.position(goal);
-  scratch.improve(start, 0.0, (graph.position(start) - goal_point).norm(), none, none);
-  for (std::uint32_t node = scratch.pop(); node != none; node = scratch.pop()) {
+  scratch.improve(start, 0.0, (graph.position(start) - goal_point).norm(), kNone, kNone);
+  for (std::uint32_t node = scratch.pop(); node != kNone; node = scratch.pop()) {
     ++expanded;
     if (node == goal) return true;
     const double g = scratch.g(node);
@@ -157,7 +158,7 @@ bool run_astar(Graph& graph, SearchScratch& scratch, std::uint32_t start, std::u
 // (or at the goal when key is none).
 struct LeafStep {
   std::uint32_t cell = 0;
-  std::uint32_t key = none;
+  std::uint32_t key = kNone;
 };
 
 // Turns the leaf-level walk start -> steps... -> goal into a PathResult's
@@ -169,13 +170,13 @@ inline void assemble_path(const navmesh::NavMesh& navmesh, const PathRequest& re
   result.cells.assign(1, request.start_cell);
   result.portals.clear();
   result.waypoints.assign(1, request.start);
-  std::uint32_t last_key = none;
+  std::uint32_t last_key = kNone;
   for (const LeafStep& step : steps) {
-    if (step.cell != result.cells.back() && last_key != none) {
+    if (step.cell != result.cells.back() && last_key != kNone) {
       result.portals.push_back(navmesh.roadmap.key_points[last_key].portal);
       result.cells.push_back(step.cell);
     }
-    result.waypoints.push_back(step.key == none ? request.goal : navmesh.roadmap.key_points[step.key].position);
+    result.waypoints.push_back(step.key == kNone ? request.goal : navmesh.roadmap.key_points[step.key].position);
     last_key = step.key;
   }
   result.roadmap_length = 0;

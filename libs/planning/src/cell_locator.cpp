@@ -13,15 +13,15 @@ namespace {
 
 // [m] A point this close to a cell's edge line counts as on it, so that points
 // on a shared edge (computed, hence rounded) are found in both cells.
-constexpr double edge_tolerance = 1e-9;
+constexpr double kEdgeTolerance = 1e-9;
 // locate_from gives up and asks the grid after this many cells: past that the
 // point is far from the hint and the grid is cheaper.
-constexpr std::size_t walk_step_limit = 32;
+constexpr std::size_t kWalkStepLimit = 32;
 // Buckets per cell at most, so a level of a few huge cells and many tiny ones
 // does not allocate a huge grid.
-constexpr double max_buckets_per_cell = 4;
+constexpr double kMaxBucketsPerCell = 4;
 
-constexpr std::size_t no_edge = std::numeric_limits<std::size_t>::max();
+constexpr std::size_t kNoEdge = std::numeric_limits<std::size_t>::max();
 
 Aabb2 grown(Aabb2 box, double margin) {
   box.min.array() -= margin;
@@ -52,7 +52,7 @@ std::size_t exit_edge(const std::vector<Vec2>& vertices, const std::vector<std::
     if (!previous_left && next_left) return i;
     previous_left = next_left;
   }
-  return no_edge;
+  return kNoEdge;
 }
 
 // Exact side of v relative to the ray p -> q shifted infinitesimally towards
@@ -112,11 +112,11 @@ CellLocator::LevelGrid CellLocator::build_grid(const std::vector<Aabb2>& cell_bo
   }
   // A cell's bounds are grown by twice the edge tolerance so that every point
   // classify accepts falls in a bucket that lists the cell.
-  grid.bounds = grown(grid.bounds, 2 * edge_tolerance);
+  grid.bounds = grown(grid.bounds, 2 * kEdgeTolerance);
   const Vec2 extent = grid.bounds.size();
   // About one cell per bucket side: a query then tests a handful of cells.
   grid.bucket = std::max({size_sum / static_cast<double>(cells.size()), extent.maxCoeff() * 1e-6, 1e-6});
-  const double max_buckets = max_buckets_per_cell * static_cast<double>(cells.size()) + 16;
+  const double max_buckets = kMaxBucketsPerCell * static_cast<double>(cells.size()) + 16;
   while (static_cast<double>(buckets_along(extent.x(), grid.bucket)) * buckets_along(extent.y(), grid.bucket) >
          max_buckets) {
     grid.bucket *= 1.25;
@@ -128,7 +128,7 @@ CellLocator::LevelGrid CellLocator::build_grid(const std::vector<Aabb2>& cell_bo
   // increasing order, so every bucket's list is sorted.
   grid.first.assign(std::size_t{grid.nx} * grid.ny + 1, 0);
   const auto for_each_bucket = [&grid, &cell_bounds](std::uint32_t c, auto&& visit) {
-    const Aabb2 box = grown(cell_bounds[c], 2 * edge_tolerance);
+    const Aabb2 box = grown(cell_bounds[c], 2 * kEdgeTolerance);
     const std::uint32_t x0 = bucket_index(box.min.x(), grid.bounds.min.x(), grid.bucket, grid.nx);
     const std::uint32_t x1 = bucket_index(box.max.x(), grid.bounds.min.x(), grid.bucket, grid.nx);
     const std::uint32_t y0 = bucket_index(box.min.y(), grid.bounds.min.y(), grid.bucket, grid.ny);
@@ -145,7 +145,7 @@ CellLocator::LevelGrid CellLocator::build_grid(const std::vector<Aabb2>& cell_bo
 }
 
 CellLocator::Side CellLocator::classify(std::uint32_t cell, const Vec2& p) const {
-  if (!grown(cell_bounds_[cell], 2 * edge_tolerance).contains(p)) return Side::outside;
+  if (!grown(cell_bounds_[cell], 2 * kEdgeTolerance).contains(p)) return Side::outside;
   const navmesh::CellMesh& mesh = navmesh_.cells;
   const std::vector<std::uint32_t>& loop = mesh.cells[cell].vertices;
   const std::size_t n = loop.size();
@@ -156,7 +156,7 @@ CellLocator::Side CellLocator::classify(std::uint32_t cell, const Vec2& p) const
     if (e.squaredNorm() == 0) continue;  // a repeated vertex bounds nothing
     // The signed distance to the edge line, compared without a square root.
     const double d = cross(e, p - a);
-    const double limit_squared = edge_tolerance * edge_tolerance * e.squaredNorm();
+    const double limit_squared = kEdgeTolerance * kEdgeTolerance * e.squaredNorm();
     if (d * d <= limit_squared) {
       on_edge = true;
     } else if (d < 0) {
@@ -171,25 +171,25 @@ bool CellLocator::contains(std::uint32_t cell, const Vec2& p) const {
 }
 
 std::uint32_t CellLocator::grid_locate(const LevelGrid& grid, const Vec2& p) const {
-  if (grid.nx == 0 || !grid.bounds.contains(p)) return no_cell;
+  if (grid.nx == 0 || !grid.bounds.contains(p)) return kNoCell;
   const std::size_t b = std::size_t{bucket_index(p.y(), grid.bounds.min.y(), grid.bucket, grid.ny)} * grid.nx +
                         bucket_index(p.x(), grid.bounds.min.x(), grid.bucket, grid.nx);
   for (std::uint32_t i = grid.first[b]; i < grid.first[b + 1]; ++i)
     if (classify(grid.cells[i], p) != Side::outside) return grid.cells[i];
-  return no_cell;
+  return kNoCell;
 }
 
 std::uint32_t CellLocator::locate(const Vec2& p, std::uint32_t level) const {
-  return level < levels_.size() ? grid_locate(levels_[level], p) : no_cell;
+  return level < levels_.size() ? grid_locate(levels_[level], p) : kNoCell;
 }
 
 std::uint32_t CellLocator::locate(const Vec3& p) const {
   const std::vector<double>& heights = navmesh_.cells.level_heights;
-  std::uint32_t best = no_cell;
+  std::uint32_t best = kNoCell;
   double best_gap = std::numeric_limits<double>::infinity();
   for (std::uint32_t level = 0; level < levels_.size(); ++level) {
     const std::uint32_t cell = grid_locate(levels_[level], p.head<2>());
-    if (cell == no_cell) continue;
+    if (cell == kNoCell) continue;
     const double gap = std::abs((level < heights.size() ? heights[level] : 0.0) - p.z());
     if (gap < best_gap) best = cell, best_gap = gap;
   }
@@ -198,7 +198,7 @@ std::uint32_t CellLocator::locate(const Vec3& p) const {
 
 std::uint32_t CellLocator::neighbour(std::uint32_t cell, std::size_t edge) const {
   const std::int32_t portal = navmesh_.cells.cells[cell].edge_portal[edge];
-  if (portal == navmesh::CellMesh::no_portal) return no_cell;
+  if (portal == navmesh::CellMesh::kNoPortal) return kNoCell;
   const auto& sides = navmesh_.cells.portals[static_cast<std::size_t>(portal)].cells;
   return sides[0] == cell ? sides[1] : sides[0];
 }
@@ -207,16 +207,16 @@ std::optional<std::uint32_t> CellLocator::walk_towards(const Vec2& p, std::uint3
   const navmesh::CellMesh& mesh = navmesh_.cells;
   const std::uint32_t level = mesh.cells[hint].level;
   std::uint32_t cell = hint;
-  for (std::size_t step = 0; step < walk_step_limit; ++step) {
+  for (std::size_t step = 0; step < kWalkStepLimit; ++step) {
     const Side side = classify(cell, p);
     if (side == Side::inside) return cell;
     // On an edge the grid decides, so that ties go to the lower-numbered cell
     // exactly as locate does.
     if (side == Side::boundary) return std::nullopt;
     const std::size_t edge = exit_edge(mesh.vertices, mesh.cells[cell].vertices, centroids_[cell], p);
-    if (edge == no_edge) return std::nullopt;
+    if (edge == kNoEdge) return std::nullopt;
     const std::uint32_t next = neighbour(cell, edge);
-    if (next == no_cell || mesh.cells[next].level != level) return std::nullopt;
+    if (next == kNoCell || mesh.cells[next].level != level) return std::nullopt;
     cell = next;
   }
   return std::nullopt;
@@ -226,8 +226,8 @@ std::uint32_t CellLocator::locate_from(const Vec2& p, std::uint32_t hint) const 
   if (hint >= navmesh_.cells.cells.size()) {
     // No valid hint, hence no level: the lowest level holding p.
     for (const LevelGrid& grid : levels_)
-      if (const std::uint32_t cell = grid_locate(grid, p); cell != no_cell) return cell;
-    return no_cell;
+      if (const std::uint32_t cell = grid_locate(grid, p); cell != kNoCell) return cell;
+    return kNoCell;
   }
   if (const auto cell = walk_towards(p, hint)) return *cell;
   return locate(p, navmesh_.cells.cells[hint].level);
@@ -251,8 +251,8 @@ CellLocator::RayWalk CellLocator::walk_ray(std::uint32_t start, const Vec2& p, c
     const std::size_t n = loop.size();
     bool a_on_ray = false, b_on_ray = false;
     bool a_left = left_of_shifted_ray(p, q, mesh.vertices[loop[0]], shift_left, a_on_ray);
-    std::size_t exit = no_edge;
-    for (std::size_t i = 0; i < n && exit == no_edge; ++i) {
+    std::size_t exit = kNoEdge;
+    for (std::size_t i = 0; i < n && exit == kNoEdge; ++i) {
       const bool b_left = left_of_shifted_ray(p, q, mesh.vertices[loop[(i + 1) % n]], shift_left, b_on_ray);
       if (!a_left && b_left) {
         exit = i;
@@ -261,7 +261,7 @@ CellLocator::RayWalk CellLocator::walk_ray(std::uint32_t start, const Vec2& p, c
         a_on_ray = b_on_ray;
       }
     }
-    if (exit == no_edge) {
+    if (exit == kNoEdge) {
       // The shifted ray misses the cell: p lies on its boundary with the cell
       // on the far side of the shift (or p is not in `start` at all).
       walk.missed_start = visited == 1;
@@ -271,7 +271,7 @@ CellLocator::RayWalk CellLocator::walk_ray(std::uint32_t start, const Vec2& p, c
     const Vec2& a = mesh.vertices[loop[exit]];
     const Vec2& b = mesh.vertices[loop[(exit + 1) % n]];
     const std::uint32_t next = neighbour(cell, exit);
-    if (next == no_cell || visited > mesh.cells.size()) {
+    if (next == kNoCell || visited > mesh.cells.size()) {
       walk.cast.hit = crossing_point(p, q, a, b, a_on_ray, b_on_ray);
       walk.touched_vertex = a_on_ray || b_on_ray;
       return walk;
@@ -281,7 +281,7 @@ CellLocator::RayWalk CellLocator::walk_ray(std::uint32_t start, const Vec2& p, c
 }
 
 RayCast CellLocator::cast_ray(std::uint32_t start, const Vec2& p, const Vec2& q) const {
-  if (start >= navmesh_.cells.cells.size()) return {false, no_cell, p, 0};
+  if (start >= navmesh_.cells.cells.size()) return {false, kNoCell, p, 0};
   const RayWalk left = walk_ray(start, p, q, Shift::left);
   // p on an edge with the ray along it or pointing out through a vertex: the
   // ray shifted the other way starts inside the cell.

@@ -39,7 +39,7 @@ std::vector<Vec2> wall_corners(const navmesh::CellMesh& mesh, std::uint32_t cell
     if (std::find(corners.begin(), corners.end(), p) == corners.end()) corners.push_back(p);
   };
   for (std::size_t i = 0, n = c.vertices.size(); i < n; ++i) {
-    if (c.edge_portal[i] != navmesh::CellMesh::no_portal) continue;
+    if (c.edge_portal[i] != navmesh::CellMesh::kNoPortal) continue;
     add(c.vertices[i]), add(c.vertices[(i + 1) % n]);
   }
   return corners;

@@ -7,8 +7,8 @@
 
 namespace throng::planning {
 
+using detail::kNone;
 using detail::LeafStep;
-using detail::none;
 
 namespace {
 
@@ -113,7 +113,7 @@ PathResult FlatPlanner::find_path(const PathRequest& request) {
   // the segment that reached it.
   state.steps.clear();
   for (std::uint32_t node = graph.goal(); node != graph.start(); node = state.scratch.parent(node))
-    state.steps.push_back({state.scratch.via(node), node == graph.goal() ? none : node});
+    state.steps.push_back({state.scratch.via(node), node == graph.goal() ? kNone : node});
   std::reverse(state.steps.begin(), state.steps.end());
   detail::assemble_path(state.graph.navmesh, request, state.steps, result);
   return result;

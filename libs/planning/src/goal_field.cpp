@@ -9,9 +9,9 @@
 namespace throng::planning {
 
 namespace {
-constexpr double unreached = std::numeric_limits<double>::infinity();
-constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-constexpr std::uint32_t to_goal = none - 1;  // next_ of a key point of the goal cell: walk straight to the goal
+constexpr double kUnreached = std::numeric_limits<double>::infinity();
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kToGoal = kNone - 1;  // next_ of a key point of the goal cell: walk straight to the goal
 }  // namespace
 
 GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t goal_cell, double radius)
@@ -19,9 +19,9 @@ GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t 
   const auto& mesh = n.cells;
   const auto& keys = n.roadmap.key_points;
   const std::uint32_t k = std::max<std::uint32_t>(n.roadmap.keys_per_portal, 1);
-  distance_.assign(keys.size(), unreached);
-  next_.assign(keys.size(), none);
-  via_cell_.assign(keys.size(), none);
+  distance_.assign(keys.size(), kUnreached);
+  next_.assign(keys.size(), kNone);
+  via_cell_.assign(keys.size(), kNone);
   const auto open = [&](std::uint32_t portal) { return mesh.portals[portal].width >= 2 * radius; };
 
   // Dijkstra from the goal: seeded by the key points of the goal cell's open
@@ -33,7 +33,7 @@ GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t 
     if (open(p))
       for (std::uint32_t key = p * k; key < p * k + k; ++key) {
         distance_[key] = (keys[key].position - goal).norm();
-        next_[key] = to_goal;
+        next_[key] = kToGoal;
         via_cell_[key] = goal_cell;
         queue.push({distance_[key], key});
       }
@@ -62,14 +62,14 @@ GoalField::GoalField(const navmesh::NavMesh& n, const Vec2& goal, std::uint32_t 
 std::uint32_t GoalField::entry_key(const Vec2& start, std::uint32_t start_cell, double* distance) const {
   const auto& keys = navmesh_.roadmap.key_points;
   const std::uint32_t k = std::max<std::uint32_t>(navmesh_.roadmap.keys_per_portal, 1);
-  std::uint32_t best = none;
-  double best_distance = unreached;
+  std::uint32_t best = kNone;
+  double best_distance = kUnreached;
   for (std::uint32_t p : cell_portals(start_cell))
     for (std::uint32_t key = p * k; key < p * k + k; ++key) {
-      if (distance_[key] == unreached) continue;
+      if (distance_[key] == kUnreached) continue;
       // Leaving the start cell through this key point must not re-enter it
       // first: the key point's path starts in the other cell.
-      if (via_cell_[key] == start_cell && next_[key] != to_goal) continue;
+      if (via_cell_[key] == start_cell && next_[key] != kToGoal) continue;
       const double d = (keys[key].position - start).norm() + distance_[key];
       if (d < best_distance) best_distance = d, best = key;
     }
@@ -79,7 +79,7 @@ std::uint32_t GoalField::entry_key(const Vec2& start, std::uint32_t start_cell, 
 
 double GoalField::distance_from(const Vec2& start, std::uint32_t start_cell) const {
   if (start_cell == goal_cell_) return (goal_ - start).norm();
-  double d = unreached;
+  double d = kUnreached;
   entry_key(start, start_cell, &d);
   return d;
 }
@@ -92,11 +92,11 @@ PathResult GoalField::path_from(const Vec2& start, std::uint32_t start_cell) con
     result.found = true;
   } else {
     std::uint32_t key = entry_key(start, start_cell, nullptr);
-    if (key == none) return PathResult{};
+    if (key == kNone) return PathResult{};
     const auto& mesh = navmesh_.cells;
     const auto& keys = navmesh_.roadmap.key_points;
     std::uint32_t cell = start_cell;
-    for (std::size_t guard = 0; key != to_goal && guard <= keys.size(); ++guard) {
+    for (std::size_t guard = 0; key != kToGoal && guard <= keys.size(); ++guard) {
       // via_cell_ is the cell the path goes on through after this key point;
       // when it is the cell we are in (a tie between equally short routes),
       // the key point is passed by without crossing its portal.
@@ -112,7 +112,7 @@ PathResult GoalField::path_from(const Vec2& start, std::uint32_t start_cell) con
       ++result.expanded_nodes;
       key = next_[key];
     }
-    result.found = key == to_goal && cell == goal_cell_;
+    result.found = key == kToGoal && cell == goal_cell_;
     if (!result.found) return PathResult{};
   }
   result.waypoints.push_back(goal_);

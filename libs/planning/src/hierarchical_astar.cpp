@@ -9,9 +9,9 @@
 
 namespace throng::planning {
 
+using detail::kNone;
+using detail::kUnreached;
 using detail::LeafStep;
-using detail::none;
-using detail::unreached;
 
 namespace {
 
@@ -38,8 +38,8 @@ struct TreeRoadmap {
     // agent (L&D 2004 §3.3 stores one set for everyone): a node is kept
     // whole only for agents this narrow; the ends are key points, checked
     // on their own.
-    double interior_width = unreached;
-    std::uint32_t parent = none;
+    double interior_width = kUnreached;
+    std::uint32_t parent = kNone;
     bool has_paths = true;  // Roadmap::node_has_paths
   };
   std::vector<NodeInfo> node_info;
@@ -77,10 +77,10 @@ TreeRoadmap::TreeRoadmap(const navmesh::NavMesh& mesh) : navmesh(mesh), key_widt
 // them in node order, children first), so one pass sees every part ready.
 void TreeRoadmap::describe_nodes() {
   const navmesh::Roadmap& roadmap = navmesh.roadmap;
-  std::vector<double> path_interior_width(roadmap.paths.size(), unreached);
+  std::vector<double> path_interior_width(roadmap.paths.size(), kUnreached);
   for (std::size_t i = 0; i < roadmap.paths.size(); ++i) {
     const navmesh::RoadmapPath& path = roadmap.paths[i];
-    double narrowest = unreached;
+    double narrowest = kUnreached;
     for (std::uint32_t j = 0; j < path.part_count; ++j) {
       const navmesh::PathRef& part = roadmap.parts[path.first_part + j];
       narrowest = std::min(narrowest, path_interior_width[part.path]);
@@ -177,12 +177,12 @@ class NodeMarks {
   std::uint32_t current_ = 0;
 };
 
-constexpr std::uint32_t holds_start = 1, holds_goal = 2;
+constexpr std::uint32_t kHoldsStart = 1, kHoldsGoal = 2;
 
 // The per-thread scratch of the queries: nothing here survives a query's
 // meaning, only its capacity.
 struct QueryScratch {
-  NodeMarks ancestors;  // holds_start | holds_goal per node
+  NodeMarks ancestors;  // kHoldsStart | kHoldsGoal per node
   NodeMarks owner;      // per cell: the kept node holding it, cached
   detail::SearchScratch search;
   std::vector<std::uint32_t> edges;  // found path, goal first: nodes whose `via` to expand
@@ -221,7 +221,7 @@ class KeptSet {
   std::uint32_t owner(std::uint32_t cell) {
     if (scratch_.owner.has(cell)) return scratch_.owner.get(cell);
     std::uint32_t owner = cell;
-    for (std::uint32_t node = roadmap_.node_info[cell].parent; node != none; node = roadmap_.node_info[node].parent) {
+    for (std::uint32_t node = roadmap_.node_info[cell].parent; node != kNone; node = roadmap_.node_info[node].parent) {
       const TreeRoadmap::NodeInfo& info = roadmap_.node_info[node];
       if (!info.has_paths || scratch_.ancestors.has(node)) break;
       if (info.interior_width >= min_width_) owner = node;
@@ -255,7 +255,7 @@ class KeptGraph : public detail::KeyPointNodes {
     emit_node_arcs(first, node, emit);
     if (const std::uint32_t second = kept_.owner(cells[1]); second != first) emit_node_arcs(second, node, emit);
     if (cells[0] == request_.goal_cell || cells[1] == request_.goal_cell)
-      emit(goal_, (request_.goal - position(node)).norm(), none);
+      emit(goal_, (request_.goal - position(node)).norm(), kNone);
   }
 
  private:
@@ -276,7 +276,7 @@ class KeptGraph : public detail::KeyPointNodes {
     const std::uint32_t k = roadmap_.navmesh.roadmap.keys_per_portal;
     for (std::uint32_t portal : roadmap_.navmesh.tree.nodes[request_.start_cell].boundary_portals)
       for (std::uint32_t key = portal * k; key < portal * k + k; ++key)
-        if (open(key)) emit(key, (position(key) - request_.start).norm(), none);
+        if (open(key)) emit(key, (position(key) - request_.start).norm(), kNone);
   }
 
   const TreeRoadmap& roadmap_;
@@ -302,9 +302,9 @@ struct HierarchicalPlanner::State {
 void HierarchicalPlanner::State::mark_ancestors(std::uint32_t start_cell, std::uint32_t goal_cell) {
   const auto& info = roadmap.node_info;
   scratch.ancestors.begin(info.size());
-  for (std::uint32_t n = start_cell; n != none; n = info[n].parent) scratch.ancestors.set(n, holds_start);
-  for (std::uint32_t n = goal_cell; n != none; n = info[n].parent)
-    scratch.ancestors.set(n, scratch.ancestors.get(n) | holds_goal);
+  for (std::uint32_t n = start_cell; n != kNone; n = info[n].parent) scratch.ancestors.set(n, kHoldsStart);
+  for (std::uint32_t n = goal_cell; n != kNone; n = info[n].parent)
+    scratch.ancestors.set(n, scratch.ancestors.get(n) | kHoldsGoal);
 }
 
 // Materialises a stored path through its references, down to the straight
@@ -328,9 +328,9 @@ void HierarchicalPlanner::State::collect_steps(const KeptGraph& graph, const Pat
   scratch.steps.clear();
   for (auto it = scratch.edges.rbegin(); it != scratch.edges.rend(); ++it) {
     const std::uint32_t via = scratch.search.via(*it);
-    if (via == none) {  // the straight segment out of the start cell or into the goal cell
+    if (via == kNone) {  // the straight segment out of the start cell or into the goal cell
       const bool to_goal = *it == graph.goal();
-      scratch.steps.push_back({to_goal ? request.goal_cell : request.start_cell, to_goal ? none : *it});
+      scratch.steps.push_back({to_goal ? request.goal_cell : request.start_cell, to_goal ? kNone : *it});
       continue;
     }
     const NodeArc& arc = roadmap.arcs[via];

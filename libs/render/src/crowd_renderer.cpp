@@ -20,8 +20,8 @@ using scenario::ColourMode;
 using output::TrajectoryAgent;
 using output::TrajectoryFrame;
 
-constexpr std::size_t max_trails = 200;       // agents whose walked path is drawn
-constexpr std::size_t max_trail_points = 600;  // the most recent points kept per trail
+constexpr std::size_t kMaxTrails = 200;       // agents whose walked path is drawn
+constexpr std::size_t kMaxTrailPoints = 600;  // the most recent points kept per trail
 
 double speed_of(const output::TrajectorySample& s) { return std::hypot(s.vx, s.vy); }
 
@@ -43,10 +43,10 @@ void draw_legend(Image& image, const Legend& legend) {
   draw_caption(image, Corner::top_left, legend.caption, scale);
   switch (legend.mode) {
     case ColourMode::speed:
-      draw_colour_bar(image, Corner::bottom_left, viridis, 0, speed_scale_max, "speed [m/s]", scale);
+      draw_colour_bar(image, Corner::bottom_left, viridis, 0, kSpeedScaleMax, "speed [m/s]", scale);
       break;
     case ColourMode::density:
-      draw_colour_bar(image, Corner::bottom_left, density_ramp, 0, density_scale_max, "local density [1/m²]", scale);
+      draw_colour_bar(image, Corner::bottom_left, density_ramp, 0, kDensityScaleMax, "local density [1/m²]", scale);
       break;
     case ColourMode::group:
       draw_category_legend(image, Corner::top_right, "group", legend.categories, scale);
@@ -104,10 +104,10 @@ std::vector<Rgba> agent_colours(ColourMode mode, const TrajectoryFrame& frame, s
     const TrajectoryAgent* agent = find_agent(table, s.id);
     switch (mode) {
       case ColourMode::speed:
-        colours[i] = viridis(speed_of(s) / speed_scale_max);
+        colours[i] = viridis(speed_of(s) / kSpeedScaleMax);
         break;
       case ColourMode::density:
-        colours[i] = density_ramp(density[i] / density_scale_max);
+        colours[i] = density_ramp(density[i] / kDensityScaleMax);
         break;
       case ColourMode::group:
         colours[i] = category_colour(agent ? agent->group : 0);
@@ -118,9 +118,9 @@ std::vector<Rgba> agent_colours(ColourMode mode, const TrajectoryFrame& frame, s
         break;
       case ColourMode::stuck:
         if (agent && agent->fate == output::AgentFate::stuck && frame.step >= agent->end_step)
-          colours[i] = stuck_colour;
+          colours[i] = kStuckColour;
         else
-          colours[i] = speed_of(s) < 0.1 ? standing_colour : moving_colour;
+          colours[i] = speed_of(s) < 0.1 ? kStandingColour : kMovingColour;
         break;
     }
   }
@@ -199,12 +199,12 @@ void CrowdRenderer::update_trails(const TrajectoryFrame& frame) {
   for (const auto& s : frame.agents) {
     auto it = trails_.find(s.id);
     if (it == trails_.end()) {
-      if (trails_.size() >= max_trails) continue;
+      if (trails_.size() >= kMaxTrails) continue;
       it = trails_.emplace(s.id, std::vector<Vec3f>{}).first;
     }
     auto& trail = it->second;
     trail.push_back(Vec3f(s.x, s.y, s.z + 0.05f));
-    if (trail.size() > max_trail_points) trail.erase(trail.begin(), trail.begin() + max_trail_points / 4);
+    if (trail.size() > kMaxTrailPoints) trail.erase(trail.begin(), trail.begin() + kMaxTrailPoints / 4);
   }
   for (const auto& [id, trail] : trails_) {
     Rgba c = category_colour(id);
@@ -230,7 +230,7 @@ Image CrowdRenderer::draw(const TrajectoryFrame& frame, std::span<const Trajecto
   const bool following = spec_.camera.kind == scenario::CameraKind::follow;
   if (following)
     for (std::size_t i = 0; i < agents.size(); ++i)
-      if (frame.agents[i].id == spec_.camera.agent) agents[i].colour = followed_colour;
+      if (frame.agents[i].id == spec_.camera.agent) agents[i].colour = kFollowedColour;
   AgentStyle style;
   style.shape = camera_.orthographic ? AgentShape::disc : AgentShape::cylinder;
   // Seen from far away (a body under ~2 pixels across at the scene's centre), a cylinder is a dot: discs do.
@@ -260,7 +260,7 @@ Image CrowdRenderer::draw(const TrajectoryFrame& frame, std::span<const Trajecto
       legend.categories.push_back({category_colour(e), scene_.exit_names[e]});
     legend.categories.push_back({{150, 150, 150, 255}, "not out"});
   } else if (spec_.colour == ColourMode::stuck) {
-    legend.categories = {{moving_colour, "walking"}, {standing_colour, "standing (< 0.1 m/s)"}, {stuck_colour, "stuck"}};
+    legend.categories = {{kMovingColour, "walking"}, {kStandingColour, "standing (< 0.1 m/s)"}, {kStuckColour, "stuck"}};
   }
   finish = [legend = std::move(legend)](Image&& image) {
     Image out = std::move(image);

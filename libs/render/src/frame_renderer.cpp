@@ -221,13 +221,13 @@ FrameRenderer::FrameRenderer(int width, int height, int supersample) {
   if (supersample < 1 || supersample > 4) throw std::runtime_error("supersampling must be 1..4");
   impl_ = std::make_unique<Impl>(width, height, supersample);
   Impl& r = *impl_;
-  r.lit = link(shaders::lit_vertex, shaders::lit_fragment);
-  r.flat = link(shaders::flat_vertex, shaders::flat_fragment);
-  r.agents = link(shaders::agent_vertex, shaders::agent_fragment);
+  r.lit = link(shaders::kLitVertex, shaders::kLitFragment);
+  r.flat = link(shaders::kFlatVertex, shaders::kFlatFragment);
+  r.agents = link(shaders::kAgentVertex, shaders::kAgentFragment);
   if (supersample > 1) {
     const std::string resolve = "#version 330 core\nconst int u_factor = " + std::to_string(supersample) + ";\n" +
-                                shaders::resolve_fragment;
-    r.resolve = link(shaders::resolve_vertex, resolve.c_str());
+                                shaders::kResolveFragment;
+    r.resolve = link(shaders::kResolveVertex, resolve.c_str());
     r.make_large_framebuffer();
   }
   r.model.create(true);

@@ -5,7 +5,7 @@ namespace throng::render::shaders {
 
 // The model: flat faces lit by a sun (both sides, models' windings vary)
 // and a sky term that keeps walls facing away from the sun readable.
-inline constexpr const char* lit_vertex = R"(#version 330 core
+inline constexpr const char* kLitVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_colour;
@@ -19,7 +19,7 @@ void main() {
 }
 )";
 
-inline constexpr const char* lit_fragment = R"(#version 330 core
+inline constexpr const char* kLitFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec4 v_colour;
 uniform vec3 u_sun;
@@ -33,7 +33,7 @@ void main() {
 )";
 
 // Overlays: colour as given, blended.
-inline constexpr const char* flat_vertex = R"(#version 330 core
+inline constexpr const char* kFlatVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec4 a_colour;
 uniform mat4 u_view_projection;
@@ -44,7 +44,7 @@ void main() {
 }
 )";
 
-inline constexpr const char* flat_fragment = R"(#version 330 core
+inline constexpr const char* kFlatFragment = R"(#version 330 core
 in vec4 v_colour;
 out vec4 o_colour;
 void main() { o_colour = v_colour; }
@@ -52,7 +52,7 @@ void main() { o_colour = v_colour; }
 
 // Agents, one instance each: a unit shape (cylinder of radius 1 and height 1,
 // or a quad for a disc) scaled and moved per instance.
-inline constexpr const char* agent_vertex = R"(#version 330 core
+inline constexpr const char* kAgentVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_vertex;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_instance;
@@ -79,7 +79,7 @@ void main() {
 }
 )";
 
-inline constexpr const char* agent_fragment = R"(#version 330 core
+inline constexpr const char* kAgentFragment = R"(#version 330 core
 in vec3 v_normal;
 in vec4 v_colour;
 in vec2 v_local;
@@ -103,7 +103,7 @@ void main() {
 // Supersampling's last pass: each final pixel the mean of its factor ×
 // factor block of the large frame (a box filter), drawn with one triangle
 // that covers the screen.
-inline constexpr const char* resolve_vertex = R"(#version 330 core
+inline constexpr const char* kResolveVertex = R"(#version 330 core
 void main() {
   vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
   gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
@@ -112,7 +112,7 @@ void main() {
 
 // The factor is spliced in as a constant (after the version line) so the
 // loops unroll: llvmpipe runs this for every final pixel.
-inline constexpr const char* resolve_fragment = R"(
+inline constexpr const char* kResolveFragment = R"(
 uniform sampler2D u_frame;
 out vec4 o_colour;
 void main() {

@@ -11,13 +11,13 @@ namespace throng::render {
 
 namespace {
 
-constexpr Rgba background{255, 255, 255, 255};
-constexpr Rgba wall{20, 20, 20, 255};
-constexpr Rgba navigable_fill{222, 238, 220, 255};
-constexpr Rgba blocked_fill{236, 236, 236, 255};
-constexpr Rgba thin_edge{170, 170, 170, 255};
-constexpr Rgba generated_point{220, 40, 40, 255};
-constexpr double portal_colour_range_m = 3.0;  // portals wider than this share the top colour
+constexpr Rgba kBackground{255, 255, 255, 255};
+constexpr Rgba kWall{20, 20, 20, 255};
+constexpr Rgba kNavigableFill{222, 238, 220, 255};
+constexpr Rgba kBlockedFill{236, 236, 236, 255};
+constexpr Rgba kThinEdge{170, 170, 170, 255};
+constexpr Rgba kGeneratedPoint{220, 40, 40, 255};
+constexpr double kPortalColourRangeM = 3.0;  // portals wider than this share the top colour
 
 // A light, well-separated colour per id (golden-ratio hue steps).
 Rgba pastel(std::uint32_t id) {
@@ -50,7 +50,7 @@ Aabb2 bounds_of(const navmesh::NavMesh& n) {
 void draw_triangulation(Canvas& canvas, const navmesh::Triangulation& t, bool colour_free_by_length) {
   for (std::size_t f = 0; f < t.size(); ++f) {
     const Vec2 tri[3] = {t.vertices[t.triangles[f][0]], t.vertices[t.triangles[f][1]], t.vertices[t.triangles[f][2]]};
-    canvas.fill_polygon(tri, t.navigable[f] ? navigable_fill : blocked_fill);
+    canvas.fill_polygon(tri, t.navigable[f] ? kNavigableFill : kBlockedFill);
   }
   for (std::size_t f = 0; f < t.size(); ++f)
     for (int e = 0; e < 3; ++e) {
@@ -59,12 +59,12 @@ void draw_triangulation(Canvas& canvas, const navmesh::Triangulation& t, bool co
       if (t.constrained[f][e]) continue;
       const bool show_length = colour_free_by_length && t.navigable[f];
       canvas.line(a, b, show_length ? 1.2 : 0.6,
-                  show_length ? viridis((b - a).norm() / portal_colour_range_m) : thin_edge);
+                  show_length ? viridis((b - a).norm() / kPortalColourRangeM) : kThinEdge);
     }
   for (std::size_t f = 0; f < t.size(); ++f)
     for (int e = 0; e < 3; ++e)
       if (t.constrained[f][e])
-        canvas.line(t.vertices[t.triangles[f][(e + 1) % 3]], t.vertices[t.triangles[f][(e + 2) % 3]], 1.6, wall);
+        canvas.line(t.vertices[t.triangles[f][(e + 1) % 3]], t.vertices[t.triangles[f][(e + 2) % 3]], 1.6, kWall);
 }
 
 std::vector<Vec2> cell_polygon(const navmesh::CellMesh& m, const navmesh::ConvexCell& c) {
@@ -77,8 +77,8 @@ std::vector<Vec2> cell_polygon(const navmesh::CellMesh& m, const navmesh::Convex
 void draw_cell_walls(Canvas& canvas, const navmesh::CellMesh& m) {
   for (const auto& c : m.cells)
     for (std::size_t i = 0; i < c.vertices.size(); ++i)
-      if (c.edge_portal[i] == navmesh::CellMesh::no_portal)
-        canvas.line(m.vertices[c.vertices[i]], m.vertices[c.vertices[(i + 1) % c.vertices.size()]], 1.6, wall);
+      if (c.edge_portal[i] == navmesh::CellMesh::kNoPortal)
+        canvas.line(m.vertices[c.vertices[i]], m.vertices[c.vertices[(i + 1) % c.vertices.size()]], 1.6, kWall);
 }
 
 void draw_cells(Canvas& canvas, const navmesh::NavMesh& n) {
@@ -86,7 +86,7 @@ void draw_cells(Canvas& canvas, const navmesh::NavMesh& n) {
   for (std::uint32_t i = 0; i < m.cells.size(); ++i) canvas.fill_polygon(cell_polygon(m, m.cells[i]), pastel(i));
   draw_cell_walls(canvas, m);
   for (const auto& p : m.portals)
-    canvas.line(m.vertices[p.a], m.vertices[p.b], 2.0, viridis(p.width / portal_colour_range_m));
+    canvas.line(m.vertices[p.a], m.vertices[p.b], 2.0, viridis(p.width / kPortalColourRangeM));
 }
 
 // Colour each cell by its ancestor a few levels below the root, so the
@@ -98,7 +98,7 @@ void draw_tree(Canvas& canvas, const navmesh::NavMesh& n) {
   std::vector<std::uint32_t> group(m.cells.size());
   for (std::uint32_t i = 0; i < m.cells.size(); ++i) {
     std::uint32_t node = i;
-    while (tree.nodes[node].parent != navmesh::AbstractNode::none &&
+    while (tree.nodes[node].parent != navmesh::AbstractNode::kNone &&
            tree.nodes[tree.nodes[node].parent].height <= group_height)
       node = tree.nodes[node].parent;
     group[i] = node;
@@ -111,7 +111,7 @@ void draw_tree(Canvas& canvas, const navmesh::NavMesh& n) {
 
 void draw_roadmap(Canvas& canvas, const navmesh::NavMesh& n) {
   const auto& m = n.cells;
-  for (const auto& c : m.cells) canvas.fill_polygon(cell_polygon(m, c), navigable_fill);
+  for (const auto& c : m.cells) canvas.fill_polygon(cell_polygon(m, c), kNavigableFill);
   draw_cell_walls(canvas, m);
   const auto& r = n.roadmap;
   const std::uint32_t leaves = n.tree.leaf_count;
@@ -136,7 +136,7 @@ std::optional<NavmeshStage> parse_navmesh_stage(std::string_view name) {
 Image draw_navmesh(const navmesh::NavMesh& n, NavmeshStage stage, int max_size) {
   const Aabb2 box = bounds_of(n);
   if (box.empty()) throw std::invalid_argument("the navmesh is empty");
-  Canvas canvas(box, max_size, background);
+  Canvas canvas(box, max_size, kBackground);
   switch (stage) {
     case NavmeshStage::cdt:
       for (const auto& level : n.levels) draw_triangulation(canvas, level.cdt, false);
@@ -145,7 +145,7 @@ Image draw_navmesh(const navmesh::NavMesh& n, NavmeshStage stage, int max_size) 
       for (const auto& level : n.levels) {
         draw_triangulation(canvas, level.refined, true);
         for (std::size_t v = 0; v < level.refined.vertices.size(); ++v)
-          if (level.refined.vertex_generated[v]) canvas.disc(level.refined.vertices[v], 2.0, generated_point);
+          if (level.refined.vertex_generated[v]) canvas.disc(level.refined.vertices[v], 2.0, kGeneratedPoint);
       }
       break;
     case NavmeshStage::cells: draw_cells(canvas, n); break;
@@ -160,10 +160,10 @@ Image draw_navmesh_path(const navmesh::NavMesh& n, std::span<const Vec2> path, c
   Aabb2 box = bounds_of(n);
   box.add(start), box.add(goal);
   if (box.empty()) throw std::invalid_argument("the navmesh is empty");
-  Canvas canvas(box, max_size, background);
+  Canvas canvas(box, max_size, kBackground);
   const auto& m = n.cells;
-  for (const auto& c : m.cells) canvas.fill_polygon(cell_polygon(m, c), navigable_fill);
-  for (const auto& p : m.portals) canvas.line(m.vertices[p.a], m.vertices[p.b], 0.6, thin_edge);
+  for (const auto& c : m.cells) canvas.fill_polygon(cell_polygon(m, c), kNavigableFill);
+  for (const auto& p : m.portals) canvas.line(m.vertices[p.a], m.vertices[p.b], 0.6, kThinEdge);
   draw_cell_walls(canvas, m);
   for (std::uint32_t p : portals)
     if (p < m.portals.size()) canvas.line(m.vertices[m.portals[p].a], m.vertices[m.portals[p].b], 2.2, {240, 160, 30, 255});

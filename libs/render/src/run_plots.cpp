@@ -23,8 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kCellM = 0.5;                  // [m] side of a density cell
-constexpr double kCountRadiusM = runtime::PeakDensityGrid::count_radius_m;
-constexpr double kHighDensity = runtime::PeakDensityGrid::high_density;
+constexpr double kCountRadiusM = runtime::PeakDensityGrid::kCountRadiusM;
+constexpr double kHighDensity = runtime::PeakDensityGrid::kHighDensity;
 constexpr std::uint64_t kMaxDensityFrames = 2000;  // more frames than this are sampled every k-th
 constexpr std::size_t kMaxCells = 16'000'000;   // the cell side doubles until the grid fits
 constexpr double kFlowWindowS = 5.0;            // [s] centred moving average of the exit flow

@@ -44,11 +44,11 @@ void add_wall(LitTriangles& out, const Segment2& wall, float z, float height, fl
   }
   for (int i = 0; i < 4; ++i) {
     const int j = (i + 1) % 4;
-    add_face(out, lo[i], lo[j], hi[j], wall_colour);
-    add_face(out, lo[i], hi[j], hi[i], wall_colour);
+    add_face(out, lo[i], lo[j], hi[j], kWallColour);
+    add_face(out, lo[i], hi[j], hi[i], kWallColour);
   }
-  add_face(out, hi[0], hi[1], hi[2], shade(wall_colour, 1.15));
-  add_face(out, hi[0], hi[2], hi[3], shade(wall_colour, 1.15));
+  add_face(out, hi[0], hi[1], hi[2], shade(kWallColour, 1.15));
+  add_face(out, hi[0], hi[2], hi[3], shade(kWallColour, 1.15));
 }
 
 Vec3f at(const Vec2& p, double z) {
@@ -80,7 +80,7 @@ LitTriangles model_triangles(const mesh::TriangleMesh& model) {
   std::vector<Rgba> object_colours;
   object_colours.reserve(model.objects.size());
   for (const mesh::MeshObject& object : model.objects)
-    object_colours.push_back(object.name.starts_with("exit") ? exit_tint : to_rgba(object.base_colour));
+    object_colours.push_back(object.name.starts_with("exit") ? kExitTint : to_rgba(object.base_colour));
   for (Rgba& c : object_colours) c[3] = 255;
   LitTriangles out;
   out.positions.reserve(model.triangles.size() * 3);
@@ -112,8 +112,8 @@ StaticScene build_static_scene(const scenario::SceneWorld& world, const mesh::Tr
       const Vec2 grow = Vec2::Constant(2.0);
       const Vec2 lo = box.min - grow, hi = box.max + grow;
       const auto f = static_cast<float>(floor);
-      add_face(scene.model, at(lo, f), at({hi.x(), lo.y()}, f), at(hi, f), floor_colour);
-      add_face(scene.model, at(lo, f), at(hi, f), at({lo.x(), hi.y()}, f), floor_colour);
+      add_face(scene.model, at(lo, f), at({hi.x(), lo.y()}, f), at(hi, f), kFloorColour);
+      add_face(scene.model, at(lo, f), at(hi, f), at({lo.x(), hi.y()}, f), kFloorColour);
     }
     for (const Segment2& w : world.walls) add_wall(scene.model, w, static_cast<float>(floor), 1.2f, 0.12f);
   }
@@ -126,11 +126,11 @@ StaticScene build_static_scene(const scenario::SceneWorld& world, const mesh::Tr
       const double z = cell.level < cells.level_heights.size() ? cells.level_heights[cell.level] + 0.02 : overlay_z;
       loop.clear();
       for (std::uint32_t v : cell.vertices) loop.push_back(cells.vertices[v]);
-      if (overlays.navigable) add_polygon(scene.areas, loop, z, navigable_tint);
+      if (overlays.navigable) add_polygon(scene.areas, loop, z, kNavigableTint);
       if (overlays.cells) {
         // Walls bold, edges shared with another cell faint.
         for (std::size_t i = 0; i < loop.size(); ++i) {
-          const bool wall = cell.edge_portal[i] == navmesh::CellMesh::no_portal;
+          const bool wall = cell.edge_portal[i] == navmesh::CellMesh::kNoPortal;
           add_line(scene.lines, loop[i], loop[(i + 1) % loop.size()], z + 0.01,
                    {60, 60, 70, static_cast<std::uint8_t>(wall ? 200 : 90)});
         }
@@ -143,7 +143,7 @@ StaticScene build_static_scene(const scenario::SceneWorld& world, const mesh::Tr
   if (overlays.exits)
     for (const scenario::GoalSite& goal : world.goals) {
       if (goal.kind != scenario::GoalKind::exit) continue;
-      add_polygon(scene.areas, goal.area.vertices, overlay_z + 0.01, exit_tint);
+      add_polygon(scene.areas, goal.area.vertices, overlay_z + 0.01, kExitTint);
       for (std::size_t i = 0; i < goal.area.size(); ++i) {
         const Segment2 e = goal.area.edge(i);
         add_line(scene.lines, e.a, e.b, overlay_z + 0.02, {20, 140, 50, 255});

@@ -12,7 +12,7 @@ namespace throng::render {
 namespace {
 
 // Light from the north-west and above, so that slopes and ramps read as relief.
-const Vec3 light_direction = Vec3(-1, 1, 2).normalized();
+const Vec3 kLightDirection = Vec3(-1, 1, 2).normalized();
 
 struct ScreenVertex {
   double x, y, z;
@@ -89,8 +89,8 @@ TopDownView render_top_down(const mesh::TriangleMesh& mesh, const TopDownOptions
       v[k] = {(p.x() - view.origin.x()) * scale, (view.origin.y() - p.y()) * scale, p.z()};
     }
     const Vec3 n = mesh.normal(t);
-    const double light = 0.45 + 0.55 * std::max(0.0, std::abs(n.z()) * light_direction.z() +
-                                                         n.x() * light_direction.x() + n.y() * light_direction.y());
+    const double light = 0.45 + 0.55 * std::max(0.0, std::abs(n.z()) * kLightDirection.z() +
+                                                         n.x() * kLightDirection.x() + n.y() * kLightDirection.y());
     const bool exit = is_exit[mesh.triangle_object[t]] != 0;
     raster.fill(v[0], v[1], v[2], [&](double z) {
       if (exit) return options.exit_colour;

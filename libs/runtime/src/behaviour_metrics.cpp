@@ -18,8 +18,8 @@ constexpr double kDesiredSpeed = 0.01;  // [m/s] below, the preferred velocity i
 // cost 2 % of the evacuation's run time).
 constexpr double kWallClearanceSearch = 0.25;
 constexpr double kCellM = 0.5;          // [m] density cell, as the density map (libs/render/src/run_plots.cpp)
-constexpr double kCountRadiusM = PeakDensityGrid::count_radius_m;
-constexpr double kHighDensity = PeakDensityGrid::high_density;
+constexpr double kCountRadiusM = PeakDensityGrid::kCountRadiusM;
+constexpr double kHighDensity = PeakDensityGrid::kHighDensity;
 constexpr std::size_t kMaxCells = 8'000'000;  // the cell side doubles until the grid fits (16 B per cell)
 constexpr std::size_t kGrain = 512;
 

@@ -38,7 +38,7 @@ struct Walker {
   bool has_path = false;
   bool needs_path = true;
   double path_failed_at = -INFINITY;
-  std::uint32_t cell = planning::no_cell;
+  std::uint32_t cell = planning::kNoCell;
   double min_angle_rad = 0;
   Vec2 anchor = Vec2::Zero();  // where it last made progress
   double anchor_time = 0;

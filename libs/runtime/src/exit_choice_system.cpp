@@ -16,7 +16,7 @@ constexpr double kMinExitFlow = 1.0;      // [agents/s] before an exit has shown
 constexpr double kSwitchGain = 0.8;
 
 bool heading_to_goal(const Walker& w) {
-  return w.walking() && w.final_target() && w.target().goal >= 0 && w.cell != planning::no_cell;
+  return w.walking() && w.final_target() && w.target().goal >= 0 && w.cell != planning::kNoCell;
 }
 
 bool candidate(const ExitRule& rule, std::size_t goal) {

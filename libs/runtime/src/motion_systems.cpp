@@ -43,9 +43,9 @@ void IntegrationSystem::run(CrowdState& crowd) const {
 // The cell under the agent, and where it is along its corridor; an agent
 // that left its corridor asks for a new one.
 void IntegrationSystem::relocate(const World& world, Walker& w, const Vec2& p) {
-  const std::uint32_t cell = w.cell == planning::no_cell ? world.locator->locate(Vec3(p.x(), p.y(), world.floor_z))
+  const std::uint32_t cell = w.cell == planning::kNoCell ? world.locator->locate(Vec3(p.x(), p.y(), world.floor_z))
                                                          : world.locator->locate_from(p, w.cell);
-  if (cell == planning::no_cell || cell == w.cell) return;  // pressed against a wall edge: keep the last cell
+  if (cell == planning::kNoCell || cell == w.cell) return;  // pressed against a wall edge: keep the last cell
   w.cell = cell;
   if (!w.has_path) return;
   const std::size_t ahead_end = std::min(w.cells.size(), w.at + 1 + kCorridorLookahead);

@@ -14,7 +14,7 @@ void NeighbourSystem::run(CrowdState& crowd) {
     agent_cell_.resize(crowd.agents.size());
     for_each_slot(crowd.agents.size(), [&](std::size_t i) {
       const std::uint32_t cell = crowd.walkers[i].cell;
-      agent_cell_[i] = cell == planning::no_cell ? crowd::WallCandidates::no_group : cell;
+      agent_cell_[i] = cell == planning::kNoCell ? crowd::WallCandidates::kNoGroup : cell;
     });
     wall_candidates_ = {agent_cell_, world.boundaries.walls_begin, world.boundaries.near_walls};
   }

@@ -32,7 +32,7 @@ void PathPlanningSystem::plan(CrowdState& crowd, std::uint32_t i, double now) {
   const Vec2 p(agents.px[i], agents.py[i]);
   const Target& t = w.target();
   planning::PathResult path;
-  if (w.cell != planning::no_cell) {
+  if (w.cell != planning::kNoCell) {
     if (t.goal >= 0)
       path = crowd.fields.get(t.goal, agents.radius[i]).path_from(p, w.cell);
     else

@@ -46,7 +46,7 @@ void PeakDensityGrid::count(double px, double py) {
   const double inv = 1 / cell_;
   const double x = (px - origin_.x()) * inv - 0.5, y = (py - origin_.y()) * inv - 0.5;
   if (!std::isfinite(x) || !std::isfinite(y)) return;
-  const double reach = count_radius_m * inv, reach2 = reach * reach;
+  const double reach = kCountRadiusM * inv, reach2 = reach * reach;
   const auto columns = static_cast<std::size_t>(columns_);
   const int r0 = std::max(0, ceil_index(y - reach)), r1 = std::min(rows_ - 1, floor_index(y + reach));
   for (int r = r0; r <= r1; ++r) {
@@ -69,7 +69,7 @@ void PeakDensityGrid::end_frame() {
 }
 
 double PeakDensityGrid::density_of(std::uint32_t count) {
-  return count / (std::numbers::pi * count_radius_m * count_radius_m);
+  return count / (std::numbers::pi * kCountRadiusM * kCountRadiusM);
 }
 
 double PeakDensityGrid::peak_per_m2() const {

@@ -159,7 +159,7 @@ runtime::RuntimeSpec open_runtime_spec(const OpenScenario& scenario, runtime::Pa
   for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
     runtime::AgentToRelease a;
     a.params = scenario.agents[i];
-    for (const Vec2& goal : scenario.goals.at(i)) a.targets.push_back({goal, -1, planning::no_cell});
+    for (const Vec2& goal : scenario.goals.at(i)) a.targets.push_back({goal, -1, planning::kNoCell});
     if (a.targets.empty()) throw std::invalid_argument("open scenario: every agent needs at least one goal");
     spec.agents.push_back(std::move(a));
   }

@@ -100,7 +100,7 @@ std::unique_ptr<navmesh::NavMesh> bake_or_load(const SceneSpec& scene, const Wor
 bool place_target(const planning::CellLocator& locator, double z, GoalSite& site) {
   const Vec2 c = centroid(site.area);
   std::uint32_t cell = locator.locate(Vec3(c.x(), c.y(), z));
-  if (cell != planning::no_cell) {
+  if (cell != planning::kNoCell) {
     site.target = c;
     site.cell = cell;
     return true;
@@ -113,7 +113,7 @@ bool place_target(const planning::CellLocator& locator, double z, GoalSite& site
       const double d = (p - c).squaredNorm();
       if (d >= best || !in_area(site.area, p)) continue;
       cell = locator.locate(Vec3(x, y, z));
-      if (cell == planning::no_cell) continue;
+      if (cell == planning::kNoCell) continue;
       best = d;
       site.target = p;
       site.cell = cell;
@@ -153,7 +153,7 @@ std::string bake_cache_name(const std::filesystem::path& model, const BakeConfig
     add_bytes(h, static_cast<int>(list->size()));
     for (const std::string& pattern : *list) add_bytes(h, pattern);
   }
-  add_bytes(h, static_cast<int>(navmesh::navmesh_format_version));
+  add_bytes(h, static_cast<int>(navmesh::kNavmeshFormatVersion));
   return model.stem().string() + "-" + to_hex(h.value()) + ".navmesh";
 }
 
@@ -190,7 +190,7 @@ std::unique_ptr<SceneWorld> prepare_world(const SceneSpec& scene, const WorldOpt
       world->bounds.add(w.b);
     }
     for (const GoalSpec& g : scene.goals) {
-      GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell, g.reconsider_when_congested};
+      GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::kNoCell, g.reconsider_when_congested};
       if (const auto* box = std::get_if<BoxRegion>(&g.region)) site.area = box_polygon(*box);
       if (const auto* polygon = std::get_if<Polygon2>(&g.region)) site.area = *polygon;
       site.target = centroid(site.area);
@@ -218,7 +218,7 @@ std::unique_ptr<SceneWorld> prepare_world(const SceneSpec& scene, const WorldOpt
                                      " levels: the runtime simulates scenes with one level");
   runtime::attach_navmesh(*world, std::move(nav));
   for (const GoalSpec& g : scene.goals) {
-    GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::no_cell, g.reconsider_when_congested};
+    GoalSite site{g.name, g.kind, {}, Vec2::Zero(), planning::kNoCell, g.reconsider_when_congested};
     if (const auto* box = std::get_if<BoxRegion>(&g.region)) site.area = box_polygon(*box);
     if (const auto* polygon = std::get_if<Polygon2>(&g.region)) site.area = *polygon;
     if (const auto* object = std::get_if<ModelObject>(&g.region)) {

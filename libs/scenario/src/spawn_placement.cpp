@@ -76,7 +76,7 @@ struct Placement {
   std::vector<std::uint32_t> near;
 
   std::uint32_t cell_at(const Vec2& p) const {
-    return world.open() ? planning::no_cell : world.locator->locate(Vec3(p.x(), p.y(), world.floor_z));
+    return world.open() ? planning::kNoCell : world.locator->locate(Vec3(p.x(), p.y(), world.floor_z));
   }
   // A body of `radius` at p keeps kSpawnWallGap from every wall (near()
   // lists exactly the walls within that reach). `scratch` is the caller's.
@@ -111,7 +111,7 @@ struct Placement {
     for (std::size_t attempt = 0; attempt < attempts && out.size() < radii.size(); ++attempt) {
       const Vec2 p(rng.uniform(box.min.x(), box.max.x()), rng.uniform(box.min.y(), box.max.y()));
       if (!in_area(area, p)) continue;
-      if (!world.open() && cell_at(p) == planning::no_cell) continue;
+      if (!world.open() && cell_at(p) == planning::kNoCell) continue;
       ++navigable;
       const double r = radii[out.size()];
       if (!clear_of_walls(p, r, near) || (keep_apart && !placed.free(p, r))) continue;
@@ -134,7 +134,7 @@ struct Placement {
     out.resize(std::min(out.size(), s.count));
     if (!world.open())
       for (std::size_t i = 0; i < out.size(); ++i)
-        if (cell_at(out[i]) == planning::no_cell)
+        if (cell_at(out[i]) == planning::kNoCell)
           fail(s, "places agent " + std::to_string(i) + " at (" + std::to_string(out[i].x()) + ", " +
                       std::to_string(out[i].y()) + "), which is not on the navigable area");
     return out;
@@ -239,7 +239,7 @@ void draw_destinations(Placement& place, const SpawnerSpec& s, std::size_t spawn
       if ((p - a.params.position).norm() < rule.min_distance) continue;
       const std::uint32_t cell = place.cell_at(p);
       // Walked up to within the radius: the point must keep the body clear of walls.
-      if (cell == planning::no_cell || !place.clear_of_walls(p, a.params.radius, near)) continue;
+      if (cell == planning::kNoCell || !place.clear_of_walls(p, a.params.radius, near)) continue;
       const planning::PathResult path =
           planner.find_path({a.params.position, p, a.cell, cell, radius_class(a.params.radius)});
       if (!path.found) continue;
@@ -293,7 +293,7 @@ std::vector<AgentToRelease> place_agents(const SceneSpec& scene, const SceneWorl
         for (const Vec2& p : rule_waypoints(*s.goal.rule, positions[i])) a.targets.push_back({p, -1, place.cell_at(p)});
         if (!world.open())
           for (const Target& t : a.targets)
-            if (t.cell == planning::no_cell) place.fail(s, "has a rule goal off the navigable area");
+            if (t.cell == planning::kNoCell) place.fail(s, "has a rule goal off the navigable area");
       } else if (!s.goal.rule) {
         a.targets = place.route_targets(s, positions[i], a.cell, a.params.radius, rng);
         place.check_reachable(s, a);

@@ -37,9 +37,9 @@ class AgentState {
   AgentId add(const AgentParams& params);
   // Removes the agent in `slot` by moving the last agent into it.
   void remove_slot(std::size_t slot);
-  // Slot of `agent`, or npos when it is not (or no longer) in the crowd.
+  // Slot of `agent`, or kNpos when it is not (or no longer) in the crowd.
   std::size_t slot_of(AgentId agent) const;
-  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
+  static constexpr std::size_t kNpos = std::numeric_limits<std::size_t>::max();
 
   // One array per quantity, all of length size().
   std::vector<double> px, py;            // position [m]

@@ -1,7 +1,8 @@
 #pragma once
-// Collision metrics of a crowd, defined as PEERS.md measured RVO2: a pair
-// collides when its centres are closer than r_i + r_j − tolerance; an agent
-// penetrates a wall when its centre is closer than r − tolerance to it.
+// Collision metrics of a crowd, defined as RVO2's reference figures were
+// measured (docs/benchmarks.md): a pair collides when its centres are closer
+// than r_i + r_j − tolerance; an agent penetrates a wall when its centre is
+// closer than r − tolerance to it.
 
 #include <cstddef>
 #include <limits>

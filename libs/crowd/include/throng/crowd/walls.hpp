@@ -16,7 +16,7 @@ class AgentState;
 // runtime groups them by navmesh cell: the walls of the cell and of the
 // cells next to it). Indices into a WallIndex's walls().
 struct WallCandidates {
-  static constexpr std::uint32_t no_group = 0xffffffffu;
+  static constexpr std::uint32_t kNoGroup = 0xffffffffu;
   std::span<const std::uint32_t> group_of_agent;  // per slot
   std::span<const std::uint32_t> group_begin;     // groups + 1 offsets into walls
   std::span<const std::uint32_t> walls;
@@ -24,7 +24,7 @@ struct WallCandidates {
     return a < group_of_agent.size() && b < group_of_agent.size() && group_of_agent[a] == group_of_agent[b];
   }
   std::span<const std::uint32_t> of_agent(std::size_t slot) const {
-    if (slot >= group_of_agent.size() || group_of_agent[slot] == no_group) return {};
+    if (slot >= group_of_agent.size() || group_of_agent[slot] == kNoGroup) return {};
     const std::uint32_t g = group_of_agent[slot];
     return walls.subspan(group_begin[g], group_begin[g + 1] - group_begin[g]);
   }

@@ -21,9 +21,9 @@
 namespace throng::navmesh {
 
 struct AbstractNode {
-  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> children;         // empty for a leaf (a convex cell)
-  std::uint32_t parent = none;
+  std::uint32_t parent = kNone;
   std::uint32_t height = 0;                    // 0 for leaves; 1 + max over children
   std::vector<std::uint32_t> boundary_portals; // portals between this node's cells and the rest
 };
@@ -31,7 +31,7 @@ struct AbstractNode {
 struct AbstractionTree {
   std::uint32_t leaf_count = 0;       // nodes [0, leaf_count) are the cells, same indices
   std::vector<AbstractNode> nodes;
-  std::uint32_t root = AbstractNode::none;
+  std::uint32_t root = AbstractNode::kNone;
   std::uint32_t depth = 0;            // height of the root
 };
 

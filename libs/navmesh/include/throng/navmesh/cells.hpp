@@ -25,14 +25,14 @@ struct Portal {
 
 struct ConvexCell {
   std::vector<std::uint32_t> vertices;  // counter-clockwise loop (collinear vertices allowed)
-  // Per edge vertices[i] -> vertices[i+1]: the portal it belongs to, or no_portal for a wall.
+  // Per edge vertices[i] -> vertices[i+1]: the portal it belongs to, or kNoPortal for a wall.
   std::vector<std::int32_t> edge_portal;
   std::uint32_t level = 0;
   double area = 0;  // [m²]
 };
 
 struct CellMesh {
-  static constexpr std::int32_t no_portal = -1;
+  static constexpr std::int32_t kNoPortal = -1;
 
   std::vector<Vec2> vertices;          // [m]
   std::vector<double> level_heights;   // [m] floor height per level

@@ -11,7 +11,7 @@
 
 namespace throng::navmesh {
 
-inline constexpr std::uint32_t navmesh_format_version = 1;
+inline constexpr std::uint32_t kNavmeshFormatVersion = 1;
 
 void write_navmesh(const NavMesh& navmesh, const std::filesystem::path& path);
 NavMesh read_navmesh(const std::filesystem::path& path);

@@ -1,5 +1,5 @@
 #pragma once
-// Point location in a baked navmesh (issue: path planning, item 4): which
+// Point location in a baked navmesh: which
 // convex cell holds a point, and 2D ray casts through the cells, used for
 // visibility between agents and walls. Immutable after construction: any
 // number of threads may share one CellLocator.
@@ -13,11 +13,11 @@
 
 namespace throng::planning {
 
-inline constexpr std::uint32_t no_cell = 0xffffffffu;
+inline constexpr std::uint32_t kNoCell = 0xffffffffu;
 
 struct RayCast {
   bool clear = false;                // q was reached without crossing a wall
-  std::uint32_t end_cell = no_cell;  // the cell holding q when clear, else the cell where the wall was hit
+  std::uint32_t end_cell = kNoCell;  // the cell holding q when clear, else the cell where the wall was hit
   Vec2 hit = Vec2::Zero();           // where the ray met the wall (when not clear)
   std::uint32_t cells_visited = 0;
 };
@@ -28,10 +28,10 @@ class CellLocator {
   explicit CellLocator(const navmesh::NavMesh& navmesh);
 
   // The cell holding p on the level whose floor height is nearest to p.z()
-  // (among levels with a cell under p), or no_cell. Points on a shared edge
+  // (among levels with a cell under p), or kNoCell. Points on a shared edge
   // go to the lower-numbered cell.
   std::uint32_t locate(const Vec3& p) const;
-  // The cell of `level` holding p, or no_cell.
+  // The cell of `level` holding p, or kNoCell.
   std::uint32_t locate(const Vec2& p, std::uint32_t level) const;
   // Walks from `hint` towards p across portals (cheap when p moved a little
   // since the hint was valid); falls back to the grid when the walk leaves

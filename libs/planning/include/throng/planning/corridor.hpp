@@ -1,5 +1,5 @@
 #pragma once
-// From a portal sequence to motion (L&D 2004 §4.2, issue 4 item 3): the
+// From a portal sequence to motion (L&D 2004 §4.2): the
 // corridor as oriented portals, the full string-pulled polyline for output
 // and measurement, and the visual trajectory optimisation that gives an
 // agent the direction to walk from where it stands.

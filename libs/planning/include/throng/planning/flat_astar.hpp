@@ -1,5 +1,5 @@
 #pragma once
-// The reference planner (issue 4, item 1): A* over the roadmap of the full
+// The reference planner: A* over the roadmap of the full
 // cell graph. Nodes are the key points; edges are the straight paths inside
 // every convex cell; start and goal join the key points of their cells;
 // Euclidean heuristic; portals narrower than the agent are closed. Its

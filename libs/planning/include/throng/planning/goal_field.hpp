@@ -1,5 +1,5 @@
 #pragma once
-// Shared work for many agents with one goal (issue 4, item 5). An evacuation
+// Shared work for many agents with one goal. An evacuation
 // has thousands of agents and few exits: instead of one A* per agent, one
 // Dijkstra from the goal over the roadmap's key-point graph gives every key
 // point its distance to the goal and its next key point; an agent's path is
@@ -39,7 +39,7 @@ class GoalField {
   std::uint32_t goal_cell_;
   double radius_;
   std::vector<double> distance_;     // per key point, to the goal
-  std::vector<std::uint32_t> next_;  // per key point: the next key point, or `to_goal`
+  std::vector<std::uint32_t> next_;  // per key point: the next key point, or `kToGoal`
   std::vector<std::uint32_t> via_cell_;  // per key point: the cell walked through to reach next_
   // A cell's portals: its leaf's boundary in the abstraction tree (sorted).
   const std::vector<std::uint32_t>& cell_portals(std::uint32_t cell) const {

@@ -1,9 +1,9 @@
 #pragma once
-// Hierarchical path planning over the abstraction tree (L&D 2004 §3.3,
-// issue 4 item 2). Descend from the root: split every node that holds the
-// start or the goal cell (but is not it), every node whose traversals the
-// bake did not store (Roadmap::node_has_paths) and every node with a stored
-// traversal narrower than the agent; keep the others whole. (The paper
+// Hierarchical path planning over the abstraction tree (L&D 2004 §3.3).
+// Descend from the root: split every node that holds the start or the goal
+// cell (but is not it), every node whose traversals the bake did not store
+// (Roadmap::node_has_paths) and every node with a stored traversal narrower
+// than the agent; keep the others whole. (The paper
 // descends from C_top, the lowest node holding both cells; the shortest way
 // often leaves C_top — measured: 2-22 % longer on average, up to 10x in the
 // worst case — and the nodes above C_top hold both cells anyway, so starting

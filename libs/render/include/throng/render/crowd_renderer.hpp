@@ -29,12 +29,12 @@ std::vector<Rgba> agent_colours(scenario::ColourMode mode, const output::Traject
 std::vector<double> local_densities(const output::TrajectoryFrame& frame);
 
 // Colours used by the `stuck` mode.
-inline constexpr Rgba moving_colour{96, 128, 176, 255};
-inline constexpr Rgba standing_colour{245, 160, 30, 255};
-inline constexpr Rgba stuck_colour{220, 30, 30, 255};
-inline constexpr Rgba followed_colour{255, 255, 255, 255};  // the follow camera's agent
-inline constexpr double speed_scale_max = 2.0;    // [m/s] top of the speed colour bar
-inline constexpr double density_scale_max = 6.0;  // [1/m²] top of the density colour bar
+inline constexpr Rgba kMovingColour{96, 128, 176, 255};
+inline constexpr Rgba kStandingColour{245, 160, 30, 255};
+inline constexpr Rgba kStuckColour{220, 30, 30, 255};
+inline constexpr Rgba kFollowedColour{255, 255, 255, 255};  // the follow camera's agent
+inline constexpr double kSpeedScaleMax = 2.0;               // [m/s] top of the speed colour bar
+inline constexpr double kDensityScaleMax = 6.0;             // [1/m²] top of the density colour bar
 
 struct CrowdScene {
   const scenario::SceneWorld* world = nullptr;

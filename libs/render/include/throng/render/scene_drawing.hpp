@@ -12,10 +12,10 @@
 namespace throng::render {
 
 // Colours the overlays use, for the legends and the tests.
-inline constexpr Rgba navigable_tint{70, 140, 220, 60};
-inline constexpr Rgba exit_tint{30, 200, 70, 150};
-inline constexpr Rgba wall_colour{120, 124, 132, 255};
-inline constexpr Rgba floor_colour{236, 233, 226, 255};
+inline constexpr Rgba kNavigableTint{70, 140, 220, 60};
+inline constexpr Rgba kExitTint{30, 200, 70, 150};
+inline constexpr Rgba kWallColour{120, 124, 132, 255};
+inline constexpr Rgba kFloorColour{236, 233, 226, 255};
 
 // `model` may be null (open scenes, scenes from a navmesh file).
 StaticScene build_static_scene(const scenario::SceneWorld& world, const mesh::TriangleMesh* model,

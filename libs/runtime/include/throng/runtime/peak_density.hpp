@@ -15,8 +15,8 @@ namespace throng::runtime {
 
 class PeakDensityGrid {
  public:
-  static constexpr double count_radius_m = 1.0;  // [m]
-  static constexpr double high_density = 4.0;    // [1/m²] the congestion threshold of the area figure
+  static constexpr double kCountRadiusM = 1.0;  // [m]
+  static constexpr double kHighDensity = 4.0;   // [1/m²] the congestion threshold of the area figure
 
   PeakDensityGrid() = default;
   // Cells of `cell_m` from box.min, enough to cover the box; the side
@@ -36,7 +36,7 @@ class PeakDensityGrid {
   const std::vector<std::uint32_t>& peak_counts() const { return peak_; }
   static double density_of(std::uint32_t count);  // [1/m²]
   double peak_per_m2() const;
-  double area_above_m2(double density = high_density) const;
+  double area_above_m2(double density = kHighDensity) const;
 
  private:
   Vec2 origin_ = Vec2::Zero();

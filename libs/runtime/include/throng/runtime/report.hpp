@@ -60,8 +60,8 @@ struct MetricSpread {
   std::size_t count = 0;  // agents or agent-steps sampled
 };
 
-// How the crowd behaved over the run (VALIDATION.md "Metrics for every
-// scenario"; docs/runtime.md "Behaviour metrics" defines every figure). The
+// How the crowd behaved over the run (the SteerBench / Vadere figures;
+// docs/runtime.md "Behaviour metrics" defines every figure). The
 // contact and density figures are measured only with count_collisions.
 struct BehaviourMetrics {
   bool contacts_measured = false;

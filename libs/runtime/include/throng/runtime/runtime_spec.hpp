@@ -19,7 +19,7 @@ namespace throng::runtime {
 struct Target {
   Vec2 point = Vec2::Zero();
   std::int32_t goal = -1;
-  std::uint32_t cell = planning::no_cell;
+  std::uint32_t cell = planning::kNoCell;
 };
 
 // An agent placed but not yet in the crowd.
@@ -27,7 +27,7 @@ struct AgentToRelease {
   double release_s = 0;
   crowd::AgentParams params;
   std::uint32_t spawner = 0;
-  std::uint32_t cell = planning::no_cell;
+  std::uint32_t cell = planning::kNoCell;
   double min_angle_rad = 0;  // the funnel-cone's narrowest cone
   std::vector<Target> targets;  // in walking order; the last is the final goal
 };

@@ -22,7 +22,7 @@ struct GoalSite {
   GoalKind kind = GoalKind::exit;
   Polygon2 area;                           // [m] where an agent counts as arrived
   Vec2 target = Vec2::Zero();              // [m] where paths lead: on the navigable area
-  std::uint32_t cell = planning::no_cell;  // the target's cell (no_cell in open worlds)
+  std::uint32_t cell = planning::kNoCell;  // the target's cell (kNoCell in open worlds)
   bool reconsider_when_congested = false;  // agents choosing the nearest exit may switch away from this one
 };
 
