@@ -112,9 +112,6 @@ throng_add_planning_test(planning_astar_tests
 throng_add_planning_test(planning_corridor_tests SOURCES planning/corridor_test.cpp UNITS corridor)
 throng_add_planning_test(planning_goal_field_tests SOURCES planning/goal_field_test.cpp UNITS goal_field flat_astar)
 
-if(THRONG_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
 # ClearPath's tests check its private velocity-space geometry directly.
 target_include_directories(crowd_clearpath_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/crowd/src)
 # P-ClearPath's tests drive the batch driver and the SIMD kernel directly.

@@ -28,6 +28,7 @@ add_custom_command(
   COMMENT "Generating the city model")
 set(THRONG_VALIDATION_MODELS
   rimea-01-corridor.glb rimea-06-corner.glb rimea-10-exits.glb rimea-11-choice.glb rimea-12-bottleneck.glb
+  counterflow-corridor.glb
   door-flow-080.glb door-flow-100.glb door-flow-120.glb door-flow-140.glb door-flow-160.glb)
 list(TRANSFORM THRONG_VALIDATION_MODELS PREPEND ${THRONG_GENERATED_ASSETS}/)
 add_custom_command(
@@ -38,20 +39,3 @@ add_custom_command(
 add_custom_target(throng-assets ALL DEPENDS
   ${THRONG_GENERATED_ASSETS}/stadium.glb ${THRONG_GENERATED_ASSETS}/stadium_seats.csv
   ${THRONG_GENERATED_ASSETS}/city.glb ${THRONG_VALIDATION_MODELS})
-
-# The Recast baseline of `throng bench bake`: Recast is linked here only.
-find_package(Recast)
-if(Recast_FOUND)
-  add_executable(throng-recast-bake bench/recast_bake.cpp)
-  target_link_libraries(throng-recast-bake PRIVATE throng::mesh Recast::Recast nlohmann_json::nlohmann_json)
-  throng_set_warnings(throng-recast-bake)
-else()
-  message(STATUS "librecast-dev not found: throng bench bake runs without its Recast baseline")
-endif()
-
-# The Detour baseline of `throng bench path`: Recast and Detour are linked here only.
-if(Recast_FOUND)
-  add_executable(throng-detour-path bench/detour_path.cpp)
-  target_link_libraries(throng-detour-path PRIVATE throng::mesh Recast::Recast Recast::Detour nlohmann_json::nlohmann_json)
-  throng_set_warnings(throng-detour-path)
-endif()

@@ -6,18 +6,14 @@ add_executable(throng
   inspect_command.cpp
   inspect_navmesh.cpp
   bake_command.cpp
-  bench_command.cpp
-  bench_path.cpp
-  bench_avoid.cpp
   path_command.cpp
   render_setup.cpp
   render_command.cpp
   run_command.cpp
   run_picture.cpp
-  bench_scenes.cpp
-  bench_render.cpp
   validate_command.cpp)
-target_include_directories(throng PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The app's own headers (cli_support.hpp, commands.hpp, ...) for the sources in bench/ too.
+target_include_directories(throng PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(throng PRIVATE throng::core throng::mesh throng::navmesh throng::planning throng::scenario throng::render throng::validation throng::crowd TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json)
 throng_set_warnings(throng)
 # Where `throng bench` finds its default models and the Recast baseline in a build tree.
@@ -28,3 +24,7 @@ target_compile_definitions(throng PRIVATE
   THRONG_RECAST_BAKE_EXE="$<$<TARGET_EXISTS:throng-recast-bake>:$<TARGET_FILE:throng-recast-bake>>"
   THRONG_DETOUR_PATH_EXE="$<$<TARGET_EXISTS:throng-detour-path>:$<TARGET_FILE:throng-detour-path>>")
 install(TARGETS throng RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Every benchmark: the `throng bench` suites (compiled into throng), the
+# Recast/Detour baselines and the Google Benchmark kernels.
+add_subdirectory(bench)

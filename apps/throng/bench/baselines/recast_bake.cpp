@@ -1,9 +1,10 @@
 // throng-recast-bake: the Recast baseline for `throng bench bake`. Builds a
 // Recast navmesh of a model (one tile, or tiles with --tile-cells) with the
-// settings of ../shared/PEERS.md and prints, as JSON, its build time, polygon
-// count and navigable area (all, and the largest connected part). The build
-// is recast_build.hpp's, shared with throng-detour-path; Recast is linked into
-// these two programs and nowhere else in Throng.
+// baseline settings of recast_build.hpp (cell 0.3 m, agent radius 0.6 m) and
+// prints, as JSON, its build time, polygon count and navigable area (all, and
+// the largest connected part). The build is recast_build.hpp's, shared with
+// throng-detour-path; Recast is linked into these two programs and nowhere
+// else in Throng.
 #include "recast_build.hpp"
 
 #include "throng/core/error.hpp"

@@ -36,11 +36,11 @@ namespace throng::app {
 
 namespace {
 
-constexpr double radius = 0.6;           // [m] Recast's agent radius in ../shared/PEERS.md
-constexpr double wall_clearance = 0.65;  // [m] sampled points keep this from every wall
-constexpr double min_pair_distance = 1;  // [m] shorter pairs say nothing about lengths
-constexpr std::size_t wanted_pairs = 1000, max_draws = 50000;
-constexpr std::uint64_t seed = 20261213;
+constexpr double kRadius = 0.6;          // [m] the Recast baseline's agent radius (recast_build.hpp)
+constexpr double kWallClearance = 0.65;  // [m] sampled points keep this from every wall
+constexpr double kMinPairDistance = 1;   // [m] shorter pairs say nothing about lengths
+constexpr std::size_t kWantedPairs = 1000, kMaxDraws = 50000;
+constexpr std::uint64_t kSeed = 20261213;
 
 struct PathModel {
   std::string name;
@@ -315,13 +315,13 @@ int run_bench_path(const BenchOptions& o) {
     const AreaSampler sampler(nav.cells);
 
     // Draw pairs until enough are reachable for radius 0.6.
-    Rng rng(seed);
+    Rng rng(kSeed);
     std::vector<Pair> pairs;
     std::size_t draws = 0;
     auto draw_point = [&](Vec3& out, std::uint32_t& cell) {
       const auto [sampled, p] = sampler.draw(rng);
       const std::uint32_t level = nav.cells.cells[sampled].level;
-      if (!walls[level].clear(p, wall_clearance)) return false;
+      if (!walls[level].clear(p, kWallClearance)) return false;
       const double level_height = nav.cells.level_heights[level];
       cell = locator.locate(Vec3(p.x(), p.y(), level_height));
       if (cell == planning::kNoCell || nav.cells.cells[cell].level != level) return false;
@@ -330,21 +330,21 @@ int run_bench_path(const BenchOptions& o) {
       out = Vec3(p.x(), p.y(), *z);
       return true;
     };
-    while (pairs.size() < wanted_pairs && draws < max_draws) {
+    while (pairs.size() < kWantedPairs && draws < kMaxDraws) {
       ++draws;
       Pair pair;
       std::uint32_t a = 0, b = 0;
       if (!draw_point(pair.from, a) || !draw_point(pair.to, b)) continue;
-      if ((pair.to.head<2>() - pair.from.head<2>()).norm() < min_pair_distance) continue;
+      if ((pair.to.head<2>() - pair.from.head<2>()).norm() < kMinPairDistance) continue;
       pair.request.start = pair.from.head<2>();
       pair.request.goal = pair.to.head<2>();
       pair.request.start_cell = a;
       pair.request.goal_cell = b;
-      pair.request.radius = radius;
+      pair.request.radius = kRadius;
       if (!planner.find_path(pair.request).found) continue;
       pairs.push_back(pair);
     }
-    if (pairs.size() < wanted_pairs)
+    if (pairs.size() < kWantedPairs)
       log::warning(m.name, ": only ", pairs.size(), " reachable pairs in ", draws, " draws");
 
     // Ours: hierarchical find_path + corridor + string_pull, median of --repeat runs; flat A* once, for reference.
@@ -354,7 +354,7 @@ int run_bench_path(const BenchOptions& o) {
         Stopwatch watch;
         const planning::PathResult result = planner.find_path(p.request);
         const planning::Corridor corridor = planning::make_corridor(nav, result);
-        const std::vector<Vec2> points = planning::string_pull(corridor, radius);
+        const std::vector<Vec2> points = planning::string_pull(corridor, kRadius);
         times.push_back(watch.seconds() * 1e6);
         p.ours = planning::polyline_length(points);
         p.ours_portals = corridor.portals.size();
@@ -362,7 +362,7 @@ int run_bench_path(const BenchOptions& o) {
       p.ours_us = median(times);
       Stopwatch watch;
       const planning::PathResult result = flat.find_path(p.request);
-      const std::vector<Vec2> points = planning::string_pull(planning::make_corridor(nav, result), radius);
+      const std::vector<Vec2> points = planning::string_pull(planning::make_corridor(nav, result), kRadius);
       p.flat_us = watch.seconds() * 1e6;
       p.flat = result.found ? planning::polyline_length(points) : 0;
     }
@@ -375,8 +375,8 @@ int run_bench_path(const BenchOptions& o) {
 
     nlohmann::json row = {{"model", m.name},
                           {"path", m.path.string()},
-                          {"radius_m", radius},
-                          {"wall_clearance_m", wall_clearance},
+                          {"radius_m", kRadius},
+                          {"wall_clearance_m", kWallClearance},
                           {"pairs", pairs.size()},
                           {"draws", draws},
                           {"cells", nav.cells.cells.size()},
@@ -401,7 +401,7 @@ int run_bench_path(const BenchOptions& o) {
         }
       }
       std::string cmd = shell_quote(detour_exe) + " " + shell_quote(m.path.string()) + " --pairs " +
-                        shell_quote(file.string()) + " --agent-radius " + std::to_string(radius) + " --repeat " +
+                        shell_quote(file.string()) + " --agent-radius " + std::to_string(kRadius) + " --repeat " +
                         std::to_string(o.repeat);
       if (m.recast_tile_cells) cmd += " --tile-cells " + std::to_string(m.recast_tile_cells);
       for (const std::string& line : run_lines(cmd + " 2>/dev/null")) {

@@ -169,7 +169,7 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
 }
 
-constexpr int max_path = 8192, max_straight = 8192;
+constexpr int kMaxPath = 8192, kMaxStraight = 8192;
 
 struct Query {
   bool found = false, complete = false;
@@ -208,10 +208,10 @@ Query run_query(const dtNavMeshQuery& query, const dtQueryFilter& filter, const 
     q.goal_dz = goal[1] - to[1];
     watch.restart();
     int npath = 0, nstraight = 0;
-    const dtStatus status = query.findPath(start_ref, goal_ref, start, goal, &filter, path.data(), &npath, max_path);
+    const dtStatus status = query.findPath(start_ref, goal_ref, start, goal, &filter, path.data(), &npath, kMaxPath);
     if (dtStatusFailed(status) || npath == 0) return q;
     const dtStatus straight_status = query.findStraightPath(start, goal, path.data(), npath, straight.data(), nullptr,
-                                                            nullptr, &nstraight, max_straight);
+                                                            nullptr, &nstraight, kMaxStraight);
     path_times.push_back(watch.seconds() * 1e6);
     if (dtStatusFailed(straight_status) || nstraight == 0) return q;
     q.found = true;
@@ -292,8 +292,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     const dtQueryFilter filter;
-    std::vector<dtPolyRef> path(max_path);
-    std::vector<float> straight(3 * max_straight);
+    std::vector<dtPolyRef> path(kMaxPath);
+    std::vector<float> straight(3 * kMaxStraight);
     std::string line;
     int line_number = 0;
     while (std::getline(pairs, line)) {

@@ -1,5 +1,5 @@
 # Google Benchmark micro-benchmarks of the kernels (not run by CTest: speed
-# is measured, never asserted). Run e.g. build/release/tests/benchmarks/crowd_bench.
+# is measured, never asserted). Run e.g. build/release/apps/throng/bench/kernels/crowd_bench.
 find_package(benchmark REQUIRED)
 
 function(throng_add_benchmark name)

@@ -1,9 +1,11 @@
 #pragma once
 // The Recast navmesh build shared by the baseline programs throng-recast-bake
-// and throng-detour-path, with the settings of ../shared/PEERS.md: the model
-// turned Y up, one tile over the whole model or tiles of N x N cells with
-// Recast's usual border. Recast is linked into these programs only, never into
-// Throng.
+// and throng-detour-path, with the baseline settings (Settings below: cell
+// 0.3 m, cell height 0.2 m, agent height 2 m, climb 0.9 m, slope 45°, radius
+// 0.6 m, region min 8 / merge 20, edges 12 m / 1.3, 6 verts per polygon,
+// detail 6 / 1): the model turned Y up, one tile over the whole model or
+// tiles of N x N cells with Recast's usual border. Recast is linked into these
+// programs only, never into Throng.
 
 #include "throng/core/timer.hpp"
 #include "throng/mesh/triangle_mesh.hpp"

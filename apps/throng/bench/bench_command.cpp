@@ -33,7 +33,7 @@ std::vector<BenchModel> default_models() {
   const std::filesystem::path src = THRONG_DEFAULT_SOURCE_DIR, gen = THRONG_DEFAULT_GENERATED_ASSETS,
                               ext = THRONG_DEFAULT_EXTERNAL_ASSETS;
   // The city is too large for one Recast tile at 0.3 m (24-bit span index):
-  // it is tiled at 76.8 m, as in ../shared/PEERS.md.
+  // it is tiled at 76.8 m (256 cells of 0.3 m).
   return {{"building", src / "assets/building.glb", 0}, {"stadium", gen / "stadium.glb", 0},
           {"city", gen / "city.glb", 256},             {"nav_test", ext / "nav_test.obj", 0},
           {"dungeon", ext / "dungeon.obj", 0},         {"undulating", ext / "undulating.obj", 0}};
