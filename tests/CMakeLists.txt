@@ -35,7 +35,7 @@ throng_add_test(runtime_tests unit SOURCES runtime/open_simulation_test.cpp runt
 throng_add_test(crowd_pclearpath_tests unit SOURCES crowd/pclearpath_test.cpp LIBS throng::crowd)
 throng_add_test(scenario_tests unit SOURCES scenario/open_scenarios_test.cpp scenario/scene_test.cpp scenario/scene_render_test.cpp scenario/runtime_test.cpp LIBS throng::scenario throng::output)
 throng_add_test(scenario_output_tests unit
-  SOURCES output/trajectory_file_test.cpp output/trajectory_export_test.cpp
+  SOURCES output/trajectory_file_test.cpp output/trajectory_export_test.cpp output/run_recorder_test.cpp
   LIBS throng::output throng::scenario SQLite::SQLite3)
 throng_add_test(render_tests unit
   SOURCES render/top_down_test.cpp render/png_test.cpp render/frame_sink_test.cpp

@@ -188,6 +188,8 @@ struct RunRecorder::Impl {
     series_start_s = now;
   }
 
+  nlohmann::ordered_json summary(double wall_time_s);
+
   void open_time_series() {
     over_time = open_text("agents_over_time.csv");
     over_time << "time_s,spawned,exited,stuck,remaining\n";
@@ -251,23 +253,11 @@ void RunRecorder::on_step(const runtime::Simulation&, const runtime::StepReport&
     while (r.next_series_s <= report.time_s + 1e-9) r.next_series_s += kSeriesInterval;
   }
 }
-std::string RunRecorder::finish(double wall_time_s) {
-  Impl& r = *impl_;
-  const runtime::Simulation& sim = r.simulation;
+// summary.json's counts, times and figures (docs/runtime.md lists every key).
+nlohmann::ordered_json RunRecorder::Impl::summary(double wall_time_s) {
+  const runtime::Simulation& sim = simulation;
   const runtime::Parameters& parameters = sim.parameters();
-  if (r.options.time_series && sim.time_s() > r.series_start_s + 1e-9) r.write_series_row();
-  TrajectoryFooter footer;
-  footer.agents = sim.agent_table();
-  for (const runtime::GoalSite& g : sim.world().goals) footer.exit_names.push_back(g.name);
-  if (r.binary) r.binary->finish(footer);
-  if (r.csv) r.csv->finish();
-  if (r.sqlite) r.sqlite->finish();
-  if (r.options.time_series) {
-    r.over_time.close();
-    r.exit_flow.close();
-    if (!r.over_time || !r.exit_flow) throw InputError(r.options.dir, "could not write the time series");
-  }
-
+  Impl& r = *this;
   const runtime::RunCounts& c = sim.counts();
   const runtime::RunMetrics& m = sim.metrics();
   nlohmann::ordered_json j;
@@ -287,7 +277,6 @@ std::string RunRecorder::finish(double wall_time_s) {
   j["sim_time_s"] = sim.time_s();
   j["wall_time_s"] = wall_time_s;
   j["steps_per_s"] = wall_time_s > 0 ? static_cast<double>(sim.steps()) / wall_time_s : 0.0;
-  if (sim.evacuation_time_s() >= 0) r.series.evacuation_time_s = sim.evacuation_time_s();
   if (sim.evacuation_time_s() >= 0)
     j["evacuation_time_s"] = sim.evacuation_time_s();
   else
@@ -324,7 +313,27 @@ std::string RunRecorder::finish(double wall_time_s) {
   j["infeasible_agent_steps"] = r.avoidance.infeasible;
   j["clearance_slowed_agent_steps"] = r.avoidance.slowed;
   j["navmesh"] = r.info.navmesh_file.string();
-  const std::string text = j.dump(2) + "\n";
+  return j;
+}
+
+std::string RunRecorder::finish(double wall_time_s) {
+  Impl& r = *impl_;
+  const runtime::Simulation& sim = r.simulation;
+  if (r.options.time_series && sim.time_s() > r.series_start_s + 1e-9) r.write_series_row();
+  TrajectoryFooter footer;
+  footer.agents = sim.agent_table();
+  for (const runtime::GoalSite& g : sim.world().goals) footer.exit_names.push_back(g.name);
+  if (r.binary) r.binary->finish(footer);
+  if (r.csv) r.csv->finish();
+  if (r.sqlite) r.sqlite->finish();
+  if (r.options.time_series) {
+    r.over_time.close();
+    r.exit_flow.close();
+    if (!r.over_time || !r.exit_flow) throw InputError(r.options.dir, "could not write the time series");
+  }
+
+  if (sim.evacuation_time_s() >= 0) r.series.evacuation_time_s = sim.evacuation_time_s();
+  const std::string text = r.summary(wall_time_s).dump(2) + "\n";
   std::ofstream out(r.options.dir / "summary.json");
   out << text;
   out.close();

@@ -209,6 +209,12 @@ struct FrameRenderer::Impl {
     array.count = static_cast<GLsizei>(shape.vertices.size());
   }
 
+  void draw_model(const Eigen::Matrix4f& view_projection);
+  void draw_overlays(const Eigen::Matrix4f& view_projection);
+  void draw_agents(const CameraView& camera, const Eigen::Matrix4f& view_projection,
+                   std::span<const AgentInstance> crowd, const AgentStyle& style);
+  void resolve_supersampling();
+
   void set_matrix(GLuint program, const Eigen::Matrix4f& m) {
     glUniformMatrix4fv(glGetUniformLocation(program, "u_view_projection"), 1, GL_FALSE, m.data());
   }
@@ -281,6 +287,85 @@ void FrameRenderer::set_dynamic_lines(const ColouredPrimitives& lines) {
   impl_->dynamic_lines.upload(lines.positions, lines.colours);
 }
 
+namespace {
+
+const Eigen::Vector3f& sun_direction() {
+  static const Eigen::Vector3f sun = Eigen::Vector3f(0.35f, -0.45f, 0.82f).normalized();
+  return sun;
+}
+
+}  // namespace
+
+void FrameRenderer::Impl::draw_model(const Eigen::Matrix4f& view_projection) {
+  if (model.count == 0) return;
+  glUseProgram(lit);
+  set_matrix(lit, view_projection);
+  glUniform3fv(glGetUniformLocation(lit, "u_sun"), 1, sun_direction().data());
+  glBindVertexArray(model.vao);
+  glDrawArrays(GL_TRIANGLES, 0, model.count);
+}
+
+// Blended, drawn over coplanar floors (pulled towards the eye).
+void FrameRenderer::Impl::draw_overlays(const Eigen::Matrix4f& view_projection) {
+  glUseProgram(flat);
+  set_matrix(flat, view_projection);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(-2.0f, -4.0f);
+  if (areas.count > 0) {
+    glBindVertexArray(areas.vao);
+    glDrawArrays(GL_TRIANGLES, 0, areas.count);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glLineWidth(line_width);
+  for (const Primitives* p : {&lines, &dynamic_lines}) {
+    if (p->count == 0) continue;
+    glBindVertexArray(p->vao);
+    glDrawArrays(GL_LINES, 0, p->count);
+  }
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+}
+
+void FrameRenderer::Impl::draw_agents(const CameraView& camera, const Eigen::Matrix4f& view_projection,
+                                      std::span<const AgentInstance> crowd, const AgentStyle& style) {
+  if (crowd.empty()) return;
+  glBindBuffer(GL_ARRAY_BUFFER, instances);
+  // Orphan the old storage so the driver need not wait for the last frame.
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(crowd.size_bytes()), nullptr, GL_STREAM_DRAW);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(crowd.size_bytes()), crowd.data());
+  glUseProgram(agents);
+  set_matrix(agents, view_projection);
+  glUniform3fv(glGetUniformLocation(agents, "u_sun"), 1, sun_direction().data());
+  const bool is_disc = style.shape == AgentShape::disc;
+  glUniform1i(glGetUniformLocation(agents, "u_disc"), is_disc ? 1 : 0);
+  glUniform1f(glGetUniformLocation(agents, "u_height"), style.height);
+  // The smallest radius in metres that still spans min_radius_px final pixels.
+  const Vec3 centre(crowd[0].x, crowd[0].y, crowd[0].z);
+  const double ppm = camera.pixels_per_metre(centre);
+  glUniform1f(glGetUniformLocation(agents, "u_min_radius"),
+              ppm > 0 ? static_cast<float>(style.min_radius_px / ppm) : 0.0f);
+  const ShapeArray& shape = is_disc ? disc : cylinder;
+  glBindVertexArray(shape.vao);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, shape.count, static_cast<GLsizei>(crowd.size()));
+}
+
+// The supersampled frame box-filtered into the image.
+void FrameRenderer::Impl::resolve_supersampling() {
+  if (supersample <= 1) return;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, width, height);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(resolve);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, large_colour);
+  glUniform1i(glGetUniformLocation(resolve, "u_frame"), 0);
+  glBindVertexArray(empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
 Image FrameRenderer::draw(const CameraView& camera, std::span<const AgentInstance> agents, const AgentStyle& style) {
   Impl& r = *impl_;
   // The frame lands straight in the image's memory: no copy after drawing.
@@ -297,69 +382,10 @@ Image FrameRenderer::draw(const CameraView& camera, std::span<const AgentInstanc
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   const Eigen::Matrix4f view_projection = to_float(camera.projection * camera.view);
-  const Eigen::Vector3f sun = Eigen::Vector3f(0.35f, -0.45f, 0.82f).normalized();
-
-  if (r.model.count > 0) {
-    glUseProgram(r.lit);
-    r.set_matrix(r.lit, view_projection);
-    glUniform3fv(glGetUniformLocation(r.lit, "u_sun"), 1, sun.data());
-    glBindVertexArray(r.model.vao);
-    glDrawArrays(GL_TRIANGLES, 0, r.model.count);
-  }
-
-  // Overlays: blended, drawn over coplanar floors (pulled towards the eye).
-  glUseProgram(r.flat);
-  r.set_matrix(r.flat, view_projection);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(-2.0f, -4.0f);
-  if (r.areas.count > 0) {
-    glBindVertexArray(r.areas.vao);
-    glDrawArrays(GL_TRIANGLES, 0, r.areas.count);
-  }
-  glDisable(GL_POLYGON_OFFSET_FILL);
-  glLineWidth(r.line_width);
-  for (const Primitives* p : {&r.lines, &r.dynamic_lines}) {
-    if (p->count == 0) continue;
-    glBindVertexArray(p->vao);
-    glDrawArrays(GL_LINES, 0, p->count);
-  }
-  glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
-
-  if (!agents.empty()) {
-    glBindBuffer(GL_ARRAY_BUFFER, r.instances);
-    // Orphan the old storage so the driver need not wait for the last frame.
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(agents.size_bytes()), nullptr, GL_STREAM_DRAW);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(agents.size_bytes()), agents.data());
-    glUseProgram(r.agents);
-    r.set_matrix(r.agents, view_projection);
-    glUniform3fv(glGetUniformLocation(r.agents, "u_sun"), 1, sun.data());
-    const bool disc = style.shape == AgentShape::disc;
-    glUniform1i(glGetUniformLocation(r.agents, "u_disc"), disc ? 1 : 0);
-    glUniform1f(glGetUniformLocation(r.agents, "u_height"), style.height);
-    // The smallest radius in metres that still spans min_radius_px final pixels.
-    const Vec3 centre(agents[0].x, agents[0].y, agents[0].z);
-    const double ppm = camera.pixels_per_metre(centre);
-    glUniform1f(glGetUniformLocation(r.agents, "u_min_radius"),
-                ppm > 0 ? static_cast<float>(style.min_radius_px / ppm) : 0.0f);
-    const ShapeArray& shape = disc ? r.disc : r.cylinder;
-    glBindVertexArray(shape.vao);
-    glDrawArraysInstanced(GL_TRIANGLES, 0, shape.count, static_cast<GLsizei>(agents.size()));
-  }
-  if (r.supersample > 1) {
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, r.width, r.height);
-    glDisable(GL_DEPTH_TEST);
-    glUseProgram(r.resolve);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r.large_colour);
-    glUniform1i(glGetUniformLocation(r.resolve, "u_frame"), 0);
-    glBindVertexArray(r.empty_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-  }
+  r.draw_model(view_projection);
+  r.draw_overlays(view_projection);
+  r.draw_agents(camera, view_projection, agents, style);
+  r.resolve_supersampling();
   glBindVertexArray(0);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL drawing failed (error " + std::to_string(e) + ")");
