@@ -1,5 +1,6 @@
 // The geometry of the validation tests: RiMEA 3.0 component tests 1, 6, 10,
-// 11 and 12, and a door-flow series (scenes/validation/ runs them).
+// 11 and 12, a door-flow series and a counterflow corridor
+// (scenes/validation/ runs them).
 //
 // Every clear width is exact: walls (0.25 m thick, 2.5 m high) stand outside
 // the stated walkable rectangles. The floor reaches under the walls to their
@@ -253,6 +254,29 @@ Layout door_flow(double width) {
   return l;
 }
 
+// Counterflow: two rooms x in [0, 8] and [28, 36], y in [0, 8], joined by a
+// corridor x in [8, 28], y in [3, 5] (2 m wide, 20 m long). Each room's far
+// strip is an exit: exit_west x in [0, 0.5], exit_east x in [35.5, 36].
+Layout counterflow() {
+  Layout l;
+  l.floors = {{-kOuter, -kOuter, 8 + kOuter, 8 + kOuter},
+              {8 + kOuter, 3 - kOuter, 28 - kOuter, 5 + kOuter},
+              {28 - kOuter, -kOuter, 36 + kOuter, 8 + kOuter}};
+  const Span mouth{3, 5};
+  for (const double x0 : {0.0, 28.0}) {
+    l.wall_along_x(-kOuter, 0, x0 - kOuter, x0 + 8 + kOuter);
+    l.wall_along_x(8, 8 + kOuter, x0 - kOuter, x0 + 8 + kOuter);
+  }
+  l.wall_along_y(-kOuter, 0, 0, 8);
+  l.wall_along_y(8, 8 + kOuter, 0, 8, {mouth});
+  l.wall_along_y(28 - kOuter, 28, 0, 8, {mouth});
+  l.wall_along_y(36, 36 + kOuter, 0, 8);
+  l.wall_along_x(3 - kOuter, 3, 8 + kOuter, 28 - kOuter);
+  l.wall_along_x(5, 5 + kOuter, 8 + kOuter, 28 - kOuter);
+  l.exits = {{"exit_west", {0, 0, 0.5, 8}}, {"exit_east", {35.5, 0, 36, 8}}};
+  return l;
+}
+
 }  // namespace
 
 std::vector<NamedModel> generate_validation() {
@@ -262,6 +286,7 @@ std::vector<NamedModel> generate_validation() {
   out.push_back({"rimea-10-exits.glb", build(exit_allocation())});
   out.push_back({"rimea-11-choice.glb", build(exit_choice())});
   out.push_back({"rimea-12-bottleneck.glb", build(bottleneck())});
+  out.push_back({"counterflow-corridor.glb", build(counterflow())});
   for (const int cm : {80, 100, 120, 140, 160})
     out.push_back({"door-flow-" + std::string(cm < 100 ? "0" : "") + std::to_string(cm) + ".glb",
                    build(door_flow(cm / 100.0))});
