@@ -24,6 +24,7 @@ throng_add_library(crowd
   src/clearance.cpp
   src/collisions.cpp
   src/density_speed.cpp
+  src/keep_right.cpp
   $<TARGET_OBJECTS:throng_crowd_cgal>)
 target_link_libraries(throng_crowd PUBLIC throng::core PRIVATE TBB::tbb)
 # Only the SIMD kernel is built for AVX2; it runs when the CPU has it

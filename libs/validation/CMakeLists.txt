@@ -5,6 +5,7 @@ throng_add_library(validation
   src/tests_movement.cpp
   src/tests_exits.cpp
   src/tests_door_flow.cpp
+  src/tests_counterflow.cpp
   src/tests_fundamental_diagram.cpp
   src/validation.cpp)
 target_link_libraries(throng_validation

@@ -27,6 +27,7 @@ Parameters benchmark(crowd::LocalModel model = crowd::LocalModel::clearpath1,
   p.neighbour_graph = graph;
   p.seed = seed;
   p.density_speed = false;
+  p.keep_right = false;
   p.preferred_velocity = PreferredVelocityRule::benchmark;
   return p;
 }

@@ -92,6 +92,7 @@ AvoidRun run_one(const std::string& scenario_name, crowd::LocalModel model, crow
   parameters.local_model = model;
   parameters.neighbour_graph = graph;
   parameters.density_speed = false;
+  parameters.keep_right = false;
   parameters.preferred_velocity = runtime::PreferredVelocityRule::benchmark;
   const runtime::World world_geometry = scenario::open_world(scenario);
   runtime::Simulation sim(scenario::open_runtime_spec(scenario, parameters), world_geometry,

@@ -1,6 +1,7 @@
 #include "systems.hpp"
 
 #include "throng/crowd/density_speed.hpp"
+#include "throng/crowd/keep_right.hpp"
 #include "throng/planning/steering.hpp"
 
 #include <numbers>
@@ -104,6 +105,7 @@ void PreferredVelocitySystem::run(CrowdState& crowd) const {
   } else {
     for_each_slot(crowd.agents.size(), [&](std::size_t i) { walk(crowd, i); });
   }
+  if (crowd.parameters().keep_right) crowd::apply_keep_right(crowd.agents);
   if (crowd.parameters().density_speed) crowd::apply_density_speed(crowd.agents);
 }
 

@@ -43,7 +43,7 @@ SimulationSpec read_simulation(const TomlTable& root) {
   if (!t) return s;
   t->allow_only({"dt", "stop", "duration_s", "max_steps", "seed", "threads", "local_model", "neighbour_graph",
                  "max_neighbours", "neighbour_distance_m", "time_horizon_s", "wall_time_horizon_s", "on_exit",
-                 "stuck_after_s", "density_speed"});
+                 "stuck_after_s", "density_speed", "keep_right"});
   s.dt = t->positive("dt").value_or(s.dt);
   s.stop = read_choice(*t, "stop", {{"all_exited", StopCondition::all_exited}, {"duration", StopCondition::duration}},
                        s.stop);
@@ -64,6 +64,7 @@ SimulationSpec read_simulation(const TomlTable& root) {
   s.on_exit = read_choice(*t, "on_exit", {{"remove", OnExit::remove}, {"stand", OnExit::stand}}, s.on_exit);
   s.stuck_after_s = t->positive("stuck_after_s").value_or(s.stuck_after_s);
   s.density_speed = t->boolean("density_speed").value_or(s.density_speed);
+  s.keep_right = t->boolean("keep_right").value_or(s.keep_right);
   return s;
 }
 

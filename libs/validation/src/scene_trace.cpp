@@ -28,6 +28,7 @@ SceneTrace run_trace(const PreparedScene& prepared, const TraceOptions& o) {
   overrides.agents = o.agents;
   if (o.threads > 0) overrides.threads = o.threads;
   scenario::apply_overrides(spec, overrides);
+  if (o.adjust) o.adjust(spec);
   const std::unique_ptr<runtime::Simulation> simulation = scenario::make_simulation(spec, *prepared.world);
   runtime::Simulation& sim = *simulation;
 

@@ -43,6 +43,7 @@ const std::vector<TestInfo>& all_tests() {
       {"rimea-11", {"11", "exit-choice"}, "exit choice", test_exit_choice},
       {"rimea-12", {"12", "bottleneck"}, "bottleneck", test_bottleneck},
       {"door-flow", {"door", "doors"}, "door flow", test_door_flow},
+      {"counterflow", {"counter", "bidirectional"}, "counterflow", test_counterflow},
   };
   return tests;
 }

@@ -40,6 +40,8 @@ struct Parameters {
   // Preferred speeds capped by Weidmann's speed-density relation at each
   // agent's local density (crowd/density_speed.hpp).
   bool density_speed = true;
+  // Agents facing oncoming people turn to their right (crowd/keep_right.hpp).
+  bool keep_right = true;
   PreferredVelocityRule preferred_velocity = PreferredVelocityRule::walk;
 };
 

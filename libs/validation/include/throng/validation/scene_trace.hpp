@@ -10,6 +10,7 @@
 #include "throng/output/trajectory_file.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,6 +56,8 @@ struct TraceOptions {
   std::uint64_t seed = 1;
   std::optional<std::size_t> agents;  // scale the scene's counts
   int threads = 0;                    // 0: the scene's
+  // Applied to the scene after the overrides above (a test's variant: other counts, spawners left out).
+  std::function<void(scenario::SceneSpec&)> adjust;
 };
 
 SceneTrace run_trace(const PreparedScene& scene, const TraceOptions& options);

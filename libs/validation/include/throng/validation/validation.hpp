@@ -90,6 +90,7 @@ TestResult test_exit_allocation(Context& context, crowd::LocalModel model);     
 TestResult test_exit_choice(Context& context, crowd::LocalModel model);          // RiMEA 11
 TestResult test_bottleneck(Context& context, crowd::LocalModel model);           // RiMEA 12
 TestResult test_door_flow(Context& context, crowd::LocalModel model);
+TestResult test_counterflow(Context& context, crowd::LocalModel model);
 
 // "30.1" with `digits` decimals.
 std::string fixed(double value, int digits);
