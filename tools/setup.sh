@@ -20,6 +20,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # baselines for the benchmarks (Recast/Detour)
   librecast-dev
+  # static analysis (tools/tidy.sh)
+  clang-tidy
 )
 
 missing=()
