@@ -23,8 +23,8 @@ throng_add_test(mesh_tests unit
   LIBS throng::mesh)
 throng_add_test(crowd_tests unit
   SOURCES crowd/agent_state_test.cpp crowd/neighbours_test.cpp crowd/clearance_test.cpp crowd/avoidance_test.cpp
-    crowd/density_speed_test.cpp
-  LIBS throng::crowd)
+    crowd/density_speed_test.cpp crowd/keep_right_test.cpp
+  LIBS throng::crowd TBB::tbb)
 throng_add_test(crowd_clearpath_tests unit SOURCES crowd/clearpath_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_orca_tests unit SOURCES crowd/orca_test.cpp LIBS throng::crowd)
 throng_add_test(crowd_reactive_tests unit SOURCES crowd/reactive_test.cpp LIBS throng::crowd)

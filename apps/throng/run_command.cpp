@@ -134,7 +134,7 @@ int run_run(const RunOptions& o) {
   ProgressBar bar("run", by_agents ? sim.counts().to_spawn : step_total, by_agents ? "" : "steps");
   Stopwatch wall;
   while (!sim.finished()) {
-    const runtime::StepReport report = sim.step();
+    sim.step();  // the recorder observes it
     if (renderer && sim.steps() % render_steps == 0) renderer->render(sim.frame(), sim.agent_table(), *sink);
     if (bar.active()) {
       const double seconds = wall.seconds();

@@ -72,8 +72,9 @@ TEST(OpenSimulation, LoneAgentReachesItsGoalAtPreferredSpeed) {
     while (!run.all_arrived() && sim.steps() < 2 * expected) {
       const StepReport report = sim.step();
       EXPECT_EQ(report.step, sim.steps());
-      if (sim.steps() > 5 && sim.steps() < expected - 30)
+      if (sim.steps() > 5 && sim.steps() < expected - 30) {
         EXPECT_NEAR(std::hypot(sim.agents().vx[0], sim.agents().vy[0]), 1.5, 1e-3) << to_string(model);
+      }
     }
     EXPECT_TRUE(run.all_arrived()) << to_string(model);
     EXPECT_NEAR(static_cast<double>(sim.steps()), static_cast<double>(expected), 1.0) << to_string(model);

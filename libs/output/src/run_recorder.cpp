@@ -302,13 +302,13 @@ nlohmann::ordered_json RunRecorder::Impl::summary(double wall_time_s) {
   nlohmann::ordered_json stuck = nlohmann::ordered_json::array();
   for (const auto& [id, p] : sim.stuck_agents()) stuck.push_back({{"id", id}, {"x", p.x()}, {"y", p.y()}});
   j["stuck_agents"] = stuck;
-  const double steps = std::max<double>(1, static_cast<double>(r.steps));
-  j["ms_per_step"] = {{"spawning", 1e3 * r.totals.spawning_s / steps},
-                      {"planning", 1e3 * r.totals.planning_s / steps},
-                      {"neighbours", 1e3 * r.totals.neighbours_s / steps},
-                      {"local_model", 1e3 * r.totals.avoidance_s / steps},
-                      {"integration", 1e3 * r.totals.integration_s / steps},
-                      {"metrics", 1e3 * r.totals.metrics_s / steps}};
+  const double recorded = std::max<double>(1, static_cast<double>(r.steps));
+  j["ms_per_step"] = {{"spawning", 1e3 * r.totals.spawning_s / recorded},
+                      {"planning", 1e3 * r.totals.planning_s / recorded},
+                      {"neighbours", 1e3 * r.totals.neighbours_s / recorded},
+                      {"local_model", 1e3 * r.totals.avoidance_s / recorded},
+                      {"integration", 1e3 * r.totals.integration_s / recorded},
+                      {"metrics", 1e3 * r.totals.metrics_s / recorded}};
   j["paths_planned"] = r.paths;
   j["infeasible_agent_steps"] = r.avoidance.infeasible;
   j["clearance_slowed_agent_steps"] = r.avoidance.slowed;

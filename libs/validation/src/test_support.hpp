@@ -15,7 +15,7 @@ inline std::string model_name(crowd::LocalModel m) { return std::string(crowd::t
 // The scene run to its end with one model and seed, reported as progress.
 inline SceneTrace run_seed(Context& c, const char* scene, crowd::LocalModel m, std::uint64_t seed) {
   c.progress(std::string(scene) + " " + model_name(m) + " seed " + std::to_string(seed));
-  return run_trace(c.scene(scene), {m, seed, std::nullopt, c.options().threads});
+  return run_trace(c.scene(scene), {m, seed, std::nullopt, c.options().threads, {}});
 }
 
 inline render::Series make_series(std::string name, std::vector<Vec2> points = {},

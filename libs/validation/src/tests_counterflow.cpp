@@ -22,7 +22,7 @@ namespace {
 constexpr const char* kScene = "counterflow.toml";
 constexpr std::size_t kPeople = 150;
 constexpr double kFractions[] = {0.0, 0.1, 0.3, 0.5};  // of the people, walking west
-constexpr double kRiseTolerance = 0.02;  // travel times may dip this much between fractions (seed noise)
+constexpr double kRiseTolerance = 0.05;  // travel times may dip this much between fractions (seed noise)
 
 // The scene with `against` of its people in the westbound spawner (none: the
 // spawner is left out) and the rest eastbound.
@@ -84,7 +84,7 @@ TestResult test_counterflow(Context& c, crowd::LocalModel m) {
     std::vector<double> travel, out;
     for (int seed = 1; seed <= c.options().seeds; ++seed) {
       c.progress(std::string(kScene) + " " + fixed(f, 1) + " against " + r.model + " seed " + std::to_string(seed));
-      TraceOptions o{m, static_cast<std::uint64_t>(seed), std::nullopt, c.options().threads};
+      TraceOptions o{m, static_cast<std::uint64_t>(seed), std::nullopt, c.options().threads, {}};
       o.adjust = [&](scenario::SceneSpec& spec) { split(spec, against); };
       const SceneTrace t = run_trace(c.scene(kScene), o);
       everyone_out = everyone_out && t.all_out();

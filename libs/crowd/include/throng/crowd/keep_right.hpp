@@ -5,9 +5,9 @@
 // more. Both streams of a counterflow then drift to their own side before
 // they meet, and lanes form instead of a jam that no local model can undo.
 //
-//   w_i = Σ_j (1 − d_ij / R) over j within R ahead of i (its preferred
-//         direction's half-plane) whose preferred direction is against
-//         i's (cosine below −0.5)
+//   w_i = Σ_c (1 − d_c / R) · n_c over the cells c of side R/4 ahead of i's
+//         cell (centre to centre, d_c ≤ R), n_c the agents in c whose
+//         heading's 45° sector is 135°-225° from i's (oncoming)
 //   θ_i = θ_max · min(1, w_i / w_full)
 
 #include "throng/crowd/agent_state.hpp"
