@@ -55,6 +55,18 @@ TEST(Validate, DefaultModelPassesTheComponentTests) {
   EXPECT_NE(read_all(out / "report.md").find("| rimea-1 corridor speed | clearpath1 |"), std::string::npos);
 }
 
+// The default model gets everyone through a 2 m corridor at every fraction
+// against, without a single overlap.
+TEST(Validate, DefaultModelFlowsInCounterflowWithoutOverlaps) {
+  const std::filesystem::path out = work_dir() / "counterflow";
+  const RunResult r = validate(out, {"counterflow", "--seeds", "2", "--model", "clearpath1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json t = report(out)["results"][0];
+  EXPECT_TRUE(t["pass"].get<bool>()) << t["measured"];
+  EXPECT_EQ(t["figures"]["out_percent_min"].get<double>(), 100.0);
+  EXPECT_EQ(t["figures"]["overlap_steps"].get<double>(), 0.0);
+}
+
 TEST(Validate, FundamentalDiagramWithinToleranceForTheDefaultModel) {
   const std::filesystem::path out = work_dir() / "fd";
   const RunResult r = validate(out, {"4", "--seeds", "1", "--model", "clearpath1"});
